@@ -1,0 +1,2 @@
+//! Configuration: raw YAML structs, validation, and the typed model.
+pub mod model;

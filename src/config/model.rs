@@ -1,0 +1,197 @@
+//! The validated, typed configuration the solver consumes. Built only by `config::load*`
+//! from the raw YAML structs after every check has passed; vectors have exactly `dimension`
+//! components (2D: x, z).
+
+use crate::kernel::KernelKind;
+use std::path::PathBuf;
+
+/// A pipeline file (`pipeline.yaml`): which case and which stages.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pipeline {
+    pub path: PathBuf,
+    /// The case file, resolved relative to the pipeline file's folder.
+    pub case: PathBuf,
+    /// Stages in order; for now only `Simulate`.
+    pub stages: Vec<StageName>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StageName {
+    Simulate,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// The file it came from (for messages and run manifests).
+    pub path: PathBuf,
+    pub name: String,
+    pub description: String,
+    pub dimension: usize,
+    pub fluid: Fluid,
+    pub walls: Vec<Solid>,
+    pub domain: Domain,
+    pub resolution: Resolution,
+    pub simulate: Simulate,
+    pub output: Output,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fluid {
+    /// ρ₀ [kg/m³].
+    pub density: f64,
+    /// ν [m²/s].
+    pub viscosity: f64,
+    /// |g| [m/s²], acting along −z.
+    pub gravity: f64,
+    /// Extra uniform body acceleration [m/s²] (drives channel flows), length = dimension.
+    pub body_force: Vec<f64>,
+    pub regions: Vec<Region>,
+}
+
+/// An axis-aligned box of water with an initial velocity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Region {
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+    pub velocity: Vec<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Solid {
+    /// The solid around an axis-aligned interior box; `open_top` removes the lid.
+    Tank {
+        min: Vec<f64>,
+        max: Vec<f64>,
+        open_top: bool,
+    },
+    /// A solid axis-aligned box.
+    Box { min: Vec<f64>, max: Vec<f64> },
+    /// The half-space behind a plane; `normal` (unit after validation) points into the fluid.
+    Plane { point: Vec<f64>, normal: Vec<f64> },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Domain {
+    /// Periodic axes (0 = x, 1 = y in 3D); never the vertical axis.
+    pub periodic: Vec<usize>,
+    /// Bounds of the computational domain; a fluid particle outside them is a blow-up.
+    /// Periodic axes wrap at these bounds.
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Resolution {
+    /// Particle spacing d₀ [m].
+    pub d0: f64,
+    /// Smoothing length ratio h/d₀.
+    pub h_over_d0: f64,
+    pub kernel: KernelKind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BoundaryKind {
+    /// The paper's virtual markers (§3).
+    VirtualMarker,
+    /// Fixed dummy particles with Adami et al. (2012) pressure extrapolation.
+    Dummy,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Relaxation {
+    /// α fixed per step.
+    Alpha(f64),
+    /// α = min(1, Δt/τ) with τ in seconds (DESIGN §2).
+    Tau(f64),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Turbulence {
+    None,
+    /// Smagorinsky sub-particle-scale eddy viscosity (the paper's τ term).
+    Sps,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FreeSurfaceRule {
+    /// ∇·r below a threshold, wall particles counted (default).
+    Divergence,
+    /// ρ*/ρ₀ below a threshold (the paper's set-up).
+    Density,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FreeSurface {
+    pub rule: FreeSurfaceRule,
+    pub threshold: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shifting {
+    /// Lind et al. (2012) coefficient A in δr = −A h ‖u‖ Δt ∇C (0 disables).
+    pub coefficient: f64,
+    /// Cap on |δr| as a fraction of d₀.
+    pub max_fraction: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solver {
+    pub tolerance: f64,
+    pub max_iterations: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeStep {
+    pub cfl: f64,
+    pub viscous: f64,
+    pub force: f64,
+    /// Upper bound on Δt [s].
+    pub max: f64,
+    /// A fixed Δt [s]; still checked against the limits each step.
+    pub fixed: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BlowUp {
+    /// Largest allowed |ρ*/ρ_ref − 1| before the run stops.
+    pub max_density_error: f64,
+    /// Largest allowed particle speed [m/s].
+    pub max_speed: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulate {
+    pub end_time: f64,
+    pub boundary: BoundaryKind,
+    pub beta: f64,
+    pub relaxation: Relaxation,
+    pub turbulence: Turbulence,
+    pub smagorinsky: f64,
+    pub free_surface: FreeSurface,
+    pub shifting: Option<Shifting>,
+    pub solver: Solver,
+    pub time_step: TimeStep,
+    pub blow_up: BlowUp,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GaugeKind {
+    Pressure,
+    Velocity,
+    /// Water level: the highest fluid particle within one d₀ (horizontally) of the point.
+    Level,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gauge {
+    pub name: String,
+    pub kind: GaugeKind,
+    pub at: Vec<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Output {
+    /// Simulated seconds between frames (0: no frames but the first and last).
+    pub frame_interval: f64,
+    pub gauges: Vec<Gauge>,
+}

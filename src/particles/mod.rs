@@ -1,0 +1,128 @@
+//! Particle sets in structure-of-arrays layout, and the field registry that drives output.
+
+mod fields;
+pub use fields::{to_xyz, Field, PointCloud};
+
+use crate::Vector;
+
+/// Fluid particles. All vectors have one entry per particle; `id` is the particle's label at
+/// creation, kept through reordering so outputs can be compared particle by particle.
+#[derive(Debug, Clone, Default)]
+pub struct FluidSet<const D: usize> {
+    pub id: Vec<u32>,
+    pub pos: Vec<Vector<D>>,
+    pub vel: Vec<Vector<D>>,
+    pub p: Vec<f64>,
+    pub rho: Vec<f64>,
+    pub free_surface: Vec<bool>,
+}
+
+impl<const D: usize> FluidSet<D> {
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    pub fn push(&mut self, pos: Vector<D>, vel: Vector<D>, rho: f64) {
+        self.id.push(self.pos.len() as u32);
+        self.pos.push(pos);
+        self.vel.push(vel);
+        self.p.push(0.0);
+        self.rho.push(rho);
+        self.free_surface.push(false);
+    }
+
+    /// Reorder every field by `perm` (new index k takes old index perm[k]).
+    pub fn permute(&mut self, perm: &[u32]) {
+        fn apply<T: Copy>(v: &mut Vec<T>, perm: &[u32]) {
+            *v = perm.iter().map(|&k| v[k as usize]).collect();
+        }
+        apply(&mut self.id, perm);
+        apply(&mut self.pos, perm);
+        apply(&mut self.vel, perm);
+        apply(&mut self.p, perm);
+        apply(&mut self.rho, perm);
+        apply(&mut self.free_surface, perm);
+    }
+
+    /// The output fields of a frame (DESIGN §6).
+    pub fn point_cloud(&self) -> PointCloud {
+        PointCloud {
+            points: self.pos.iter().map(to_xyz).collect(),
+            fields: vec![
+                Field::vector("velocity", &self.vel),
+                Field::scalar("pressure", &self.p),
+                Field::scalar("density", &self.rho),
+                Field::flag("free_surface", &self.free_surface),
+                Field::ids("id", &self.id),
+            ],
+        }
+    }
+}
+
+/// Wall particles of fixed solids (and, later, of moving bodies in their current pose).
+/// Geometry (normal, distance, marker) is computed once at set-up (paper §3.1).
+#[derive(Debug, Clone, Default)]
+pub struct WallSet<const D: usize> {
+    pub pos: Vec<Vector<D>>,
+    /// Unit normal of the solid surface at the closest point, pointing into the fluid.
+    pub normal: Vec<Vector<D>>,
+    /// Distance from the wall particle to the solid surface.
+    pub dist: Vec<f64>,
+    /// Virtual marker x_v = x_w + 2 d n̂ (paper §3.1).
+    pub marker: Vec<Vector<D>>,
+    /// Velocity of the solid itself at the particle (zero for fixed walls).
+    pub wall_vel: Vec<Vector<D>>,
+    /// Velocity seen by the viscous term: β-mirrored marker velocity (eq. 12).
+    pub vel_visc: Vec<Vector<D>>,
+    /// Velocity seen by the divergence in the PPE source: unmirrored marker velocity.
+    pub vel_div: Vec<Vector<D>>,
+    /// Pressure (an unknown of the PPE: implicit Neumann condition, eq. 16).
+    pub p: Vec<f64>,
+    /// True where the marker has (almost) no fluid around it: the wall is dry.
+    pub dry: Vec<bool>,
+}
+
+impl<const D: usize> WallSet<D> {
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    pub fn push(&mut self, pos: Vector<D>, normal: Vector<D>, dist: f64) {
+        self.pos.push(pos);
+        self.normal.push(normal);
+        self.dist.push(dist);
+        self.marker.push(pos + normal * (2.0 * dist));
+        self.wall_vel.push(Vector::<D>::zeros());
+        self.vel_visc.push(Vector::<D>::zeros());
+        self.vel_div.push(Vector::<D>::zeros());
+        self.p.push(0.0);
+        self.dry.push(true);
+    }
+
+    pub fn point_cloud(&self) -> PointCloud {
+        PointCloud {
+            points: self.pos.iter().map(to_xyz).collect(),
+            fields: vec![
+                Field::vector("normal", &self.normal),
+                Field::scalar("distance", &self.dist),
+                Field::scalar("pressure", &self.p),
+                Field::vector("velocity", &self.vel_visc),
+            ],
+        }
+    }
+
+    pub fn marker_cloud(&self) -> PointCloud {
+        PointCloud {
+            points: self.marker.iter().map(to_xyz).collect(),
+            fields: vec![Field::vector("normal", &self.normal)],
+        }
+    }
+}
