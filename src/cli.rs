@@ -1,1 +1,59 @@
-//! Command line.
+//! Command line (clap): `washout run|simulate|check|calibrate|bench` with global `--out`,
+//! `--threads`, `--set PATH=VALUE`, `-v/-q`.
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Debug, Parser)]
+#[command(name = "washout", version, about = "Stabilised ISPH for tsunami forces on bridge girders")]
+pub struct Cli {
+    /// Output root folder; stages write to DIR/<case>/<stage>/.
+    #[arg(long, global = true, value_name = "DIR", default_value = "outputs")]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores). Results are identical for a fixed count.
+    #[arg(long, global = true, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Override a case value by its YAML path, validated like the file, e.g. simulate.beta=0.8.
+    #[arg(long = "set", global = true, value_name = "PATH=VALUE")]
+    pub set: Vec<String>,
+    /// More output (per-step solver lines).
+    #[arg(short, long, global = true, conflicts_with = "quiet")]
+    pub verbose: bool,
+    /// Only errors.
+    #[arg(short, long, global = true)]
+    pub quiet: bool,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run every out-of-date stage of a pipeline.
+    Run {
+        #[arg(default_value = "pipeline.yaml")]
+        file: PathBuf,
+    },
+    /// Run the simulate stage of one case file.
+    Simulate { file: PathBuf },
+    /// Validate a pipeline or case file and print what it will cost, without running it.
+    Check { file: PathBuf },
+    /// Sweep the density-relaxation α on a still tank started from a jittered lattice.
+    Calibrate {
+        file: PathBuf,
+        /// α values to try (comma-separated).
+        #[arg(long, value_delimiter = ',', default_value = "0,0.01,0.02,0.05,0.1,0.2,0.5")]
+        alphas: Vec<f64>,
+        /// Steps per run (default: the production number of steps of the case).
+        #[arg(long)]
+        steps: Option<u64>,
+    },
+    /// Throughput benchmark on the dam break (wall time per simulated second, phases).
+    Bench {
+        /// Particle spacings d0 [m] to run.
+        #[arg(long, value_delimiter = ',', default_value = "0.04,0.02,0.01,0.005")]
+        d0: Vec<f64>,
+        /// Simulated seconds per run.
+        #[arg(long, default_value_t = 0.1)]
+        duration: f64,
+    },
+}

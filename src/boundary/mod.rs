@@ -1,1 +1,79 @@
-//! (module under construction in this commit series)
+//! Wall boundary conditions: the paper's virtual markers (§3, eqs. 5–16) and, for comparison,
+//! conventional fixed dummy particles with Adami et al. (2012) extrapolation. Both give each wall
+//! particle a velocity (for the viscous term and for the divergence) and a PPE row for its
+//! pressure, which is an unknown of the same solve (implicit Neumann condition, DESIGN §2).
+
+mod dummy;
+mod marker;
+
+pub use marker::mirror_velocity;
+
+use crate::config::model::BoundaryKind;
+use crate::isph::{Neighborhood, Params};
+use crate::particles::WallSet;
+use crate::Vector;
+
+/// A probe is dry when the fluid fills less than this fraction of the part of its support not
+/// occupied by walls, Σ_f V W / (1 − Σ_w V W) (the sums are 1 for a full support); the wall
+/// particle then gets zero (atmospheric) pressure; its velocity still comes from whatever fluid
+/// it sees, so that the divergence next to a dry wall is not polluted by a velocity jump. A probe exactly at a
+/// flat free surface has half of that part filled, so 0.5 separates probes below the surface
+/// from probes above it, where a linear extrapolation of the water's pressure would give the
+/// wall a spurious suction that pulls the water up the wall.
+pub const DRY_FRACTION: f64 = 0.5;
+
+/// One PPE row: sparse entries (column = index in fluid ∪ wall) and right-hand side.
+pub type Row = (Vec<(u32, f64)>, f64);
+
+/// Fluid-only Shepard average of `field` around the probe of wall `w` (None without fluid
+/// neighbours), and whether the probe is wet (see DRY_FRACTION).
+pub(crate) fn shepard_fluid<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    probe: &Vector<D>,
+    w: usize,
+    field: &[Vector<D>],
+) -> (Option<Vector<D>>, bool) {
+    let (mut sf, mut sw) = (0.0, 0.0);
+    let mut acc = Vector::<D>::zeros();
+    for &j in nb.walls.of(w) {
+        let j = j as usize;
+        let r = par.periodic.displacement(probe, &nb.all_pos[j]).norm();
+        let wgt = par.volume * par.kernel.w(r);
+        if nb.is_wall(j) {
+            sw += wgt;
+        } else {
+            sf += wgt;
+            acc += field[j] * wgt;
+        }
+    }
+    let wet = sf > 0.0 && sf >= DRY_FRACTION * (1.0 - sw).max(0.0);
+    ((sf > 0.0).then(|| acc / sf), wet)
+}
+
+/// Set each wall particle's velocities from the fluid velocity field (eqs. 8–12, or Adami).
+pub fn update_velocities<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &mut WallSet<D>,
+    fluid_vel: &[Vector<D>],
+) {
+    match par.boundary {
+        BoundaryKind::VirtualMarker => marker::update_velocities(par, nb, walls, fluid_vel),
+        BoundaryKind::Dummy => dummy::update_velocities(par, nb, walls, fluid_vel),
+    }
+}
+
+/// The PPE rows of the wall pressures, given the predicted velocity u* (eq. 16 or Adami).
+pub fn pressure_rows<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    u_star: &[Vector<D>],
+    dt: f64,
+) -> Vec<Row> {
+    match par.boundary {
+        BoundaryKind::VirtualMarker => marker::pressure_rows(par, nb, walls, u_star, dt),
+        BoundaryKind::Dummy => dummy::pressure_rows(par, nb, walls),
+    }
+}

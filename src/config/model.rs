@@ -3,6 +3,7 @@
 //! components (2D: x, z).
 
 use crate::kernel::KernelKind;
+use serde::Deserialize;
 use std::path::PathBuf;
 
 /// A pipeline file (`pipeline.yaml`): which case and which stages.
@@ -15,7 +16,8 @@ pub struct Pipeline {
     pub stages: Vec<StageName>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum StageName {
     Simulate,
 }
@@ -54,6 +56,8 @@ pub struct Region {
     pub min: Vec<f64>,
     pub max: Vec<f64>,
     pub velocity: Vec<f64>,
+    /// Fill around the solids inside the box instead of rejecting a box that overlaps them.
+    pub carve: bool,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -89,7 +93,8 @@ pub struct Resolution {
     pub kernel: KernelKind,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum BoundaryKind {
     /// The paper's virtual markers (§3).
     VirtualMarker,
@@ -105,14 +110,16 @@ pub enum Relaxation {
     Tau(f64),
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Turbulence {
     None,
     /// Smagorinsky sub-particle-scale eddy viscosity (the paper's τ term).
     Sps,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum FreeSurfaceRule {
     /// ∇·r below a threshold, wall particles counted (default).
     Divergence,
@@ -174,7 +181,8 @@ pub struct Simulate {
     pub blow_up: BlowUp,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum GaugeKind {
     Pressure,
     Velocity,

@@ -1,1 +1,16 @@
-//! (module under construction in this commit series)
+//! Output files: VTU point clouds, the ParaView collection that indexes them, CSV time series.
+//! Every writer replaces its file atomically (see [`atomic`]), so a crash or a full disk never
+//! leaves a torn file behind, and a previous version survives a failed write.
+
+pub mod atomic;
+pub mod csv;
+pub mod pvd;
+pub mod vtu;
+
+#[cfg(test)]
+mod test_dir;
+
+pub use atomic::{write_atomic, write_atomic_with, IoError};
+pub use csv::{read_csv, CsvTable};
+pub use pvd::{read_pvd, PvdCollection};
+pub use vtu::{read_vtu, write_vtu};

@@ -1,1 +1,25 @@
-//! (module under construction in this commit series)
+//! The projection ISPH step of the paper (§2) with the boundary of §3, as a short sequence
+//! of named phases (DESIGN §2). Each phase is one function in its own file.
+
+mod corrector;
+pub mod density;
+mod forces;
+mod health;
+mod neighborhood;
+mod params;
+mod ppe;
+mod predictor;
+mod shifting;
+mod sps;
+mod state;
+mod step;
+mod timestep;
+
+pub use density::density_and_surface;
+pub use forces::{wall_forces, WallForce};
+pub use health::BlowUpError;
+pub use neighborhood::Neighborhood;
+pub use params::{lattice_kernel_sum, GradientForm, Params};
+pub use state::State;
+pub use step::{step, PhaseTimes, StepReport};
+pub use timestep::initial_dt;

@@ -14,7 +14,12 @@ pub struct FluidSet<const D: usize> {
     pub vel: Vec<Vector<D>>,
     pub p: Vec<f64>,
     pub rho: Vec<f64>,
+    /// Reference density of the density term of eq. 4: the initial summation density where
+    /// kernel truncation (free surface, staircase walls) makes ρ_ref unreachable (DESIGN §2).
+    pub rho_ref: Vec<f64>,
     pub free_surface: Vec<bool>,
+    /// ∇p/ρ₀ of the last corrector (the lagged gradient of the consistent Laplacian).
+    pub grad_p: Vec<Vector<D>>,
 }
 
 impl<const D: usize> FluidSet<D> {
@@ -32,7 +37,9 @@ impl<const D: usize> FluidSet<D> {
         self.vel.push(vel);
         self.p.push(0.0);
         self.rho.push(rho);
+        self.rho_ref.push(rho);
         self.free_surface.push(false);
+        self.grad_p.push(Vector::<D>::zeros());
     }
 
     /// Reorder every field by `perm` (new index k takes old index perm[k]).
@@ -45,7 +52,9 @@ impl<const D: usize> FluidSet<D> {
         apply(&mut self.vel, perm);
         apply(&mut self.p, perm);
         apply(&mut self.rho, perm);
+        apply(&mut self.rho_ref, perm);
         apply(&mut self.free_surface, perm);
+        apply(&mut self.grad_p, perm);
     }
 
     /// The output fields of a frame (DESIGN §6).
@@ -84,6 +93,8 @@ pub struct WallSet<const D: usize> {
     pub p: Vec<f64>,
     /// True where the marker has (almost) no fluid around it: the wall is dry.
     pub dry: Vec<bool>,
+    /// Index of the solid (in the case's `walls` list) the particle belongs to.
+    pub solid: Vec<u16>,
 }
 
 impl<const D: usize> WallSet<D> {
@@ -95,7 +106,8 @@ impl<const D: usize> WallSet<D> {
         self.pos.is_empty()
     }
 
-    pub fn push(&mut self, pos: Vector<D>, normal: Vector<D>, dist: f64) {
+    pub fn push(&mut self, pos: Vector<D>, normal: Vector<D>, dist: f64, solid: u16) {
+        self.solid.push(solid);
         self.pos.push(pos);
         self.normal.push(normal);
         self.dist.push(dist);
@@ -115,6 +127,7 @@ impl<const D: usize> WallSet<D> {
                 Field::scalar("distance", &self.dist),
                 Field::scalar("pressure", &self.p),
                 Field::vector("velocity", &self.vel_visc),
+                Field::ids("solid", &self.solid.iter().map(|&s| s as u32).collect::<Vec<_>>()),
             ],
         }
     }

@@ -1,1 +1,161 @@
-//! (module under construction in this commit series)
+//! Initial scene: fluid particles on the case lattice inside the water regions, and wall
+//! particles on the same lattice inside the solids (paper §3.1: "wall particle is placed on a
+//! grid-like structure with equally spaced in a solid boundary"), as many layers as the kernel
+//! support needs, each with its distance, normal and virtual marker.
+
+use crate::config::model::Case;
+use crate::geometry::Solids;
+use crate::particles::{FluidSet, WallSet};
+use crate::Vector;
+use std::collections::HashSet;
+
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {message}")]
+pub struct SetupError {
+    pub file: String,
+    pub message: String,
+}
+
+/// What set-up made, for the summary and `washout check`.
+#[derive(Debug, Clone, Default)]
+pub struct SetupReport {
+    pub fluid: usize,
+    pub walls: usize,
+    /// Region lattice points dropped because they lie within d₀/2 of a solid (staircase gaps)
+    /// or, for carving regions, inside one.
+    pub dropped: usize,
+}
+
+/// The lattice: points o + (i + ½) d₀, o = the first region's lower corner.
+struct Lattice<const D: usize> {
+    origin: Vector<D>,
+    d0: f64,
+}
+
+impl<const D: usize> Lattice<D> {
+    fn index_range(&self, lo: f64, hi: f64, axis: usize) -> std::ops::Range<i64> {
+        // Points whose cell [x − d₀/2, x + d₀/2] lies in [lo, hi], with a rounding tolerance.
+        let eps = 1e-9;
+        let a = ((lo - self.origin[axis]) / self.d0 - eps).ceil() as i64;
+        let b = ((hi - self.origin[axis]) / self.d0 + eps).floor() as i64;
+        a..b.max(a)
+    }
+
+    fn point(&self, idx: &[i64; 3]) -> Vector<D> {
+        Vector::<D>::from_fn(|k, _| self.origin[k] + (idx[k] as f64 + 0.5) * self.d0)
+    }
+
+    /// Every lattice index in the box [lo, hi], in lexicographic order (last axis fastest).
+    fn points_in(&self, lo: &Vector<D>, hi: &Vector<D>) -> Vec<[i64; 3]> {
+        let ranges: Vec<_> = (0..D).map(|k| self.index_range(lo[k], hi[k], k)).collect();
+        let mut out = Vec::new();
+        if ranges.iter().any(|r| r.is_empty()) {
+            return out;
+        }
+        let mut idx = [0i64; 3];
+        for k in 0..D {
+            idx[k] = ranges[k].start;
+        }
+        loop {
+            out.push(idx);
+            let mut k = D;
+            loop {
+                if k == 0 {
+                    return out;
+                }
+                k -= 1;
+                idx[k] += 1;
+                if idx[k] < ranges[k].end {
+                    break;
+                }
+                idx[k] = ranges[k].start;
+            }
+        }
+    }
+}
+
+/// Build the initial particle sets of a case.
+pub fn build<const D: usize>(
+    case: &Case,
+    support: f64,
+) -> Result<(FluidSet<D>, WallSet<D>, SetupReport), SetupError> {
+    let err = |message: String| SetupError {
+        file: case.path.display().to_string(),
+        message,
+    };
+    let v = |c: &[f64]| Vector::<D>::from_iterator(c.iter().copied());
+    let d0 = case.resolution.d0;
+    let origin = case
+        .fluid
+        .regions
+        .first()
+        .map(|r| v(&r.min))
+        .unwrap_or_else(|| v(&case.domain.min));
+    let lattice = Lattice { origin, d0 };
+    let solids = Solids::<D>::from_config(&case.walls);
+    let (dlo, dhi) = (v(&case.domain.min), v(&case.domain.max));
+    for &a in &case.domain.periodic {
+        let cells = (dhi[a] - dlo[a]) / d0;
+        if (cells - cells.round()).abs() > 1e-6 || (dlo[a] - origin[a]) / d0 % 1.0 > 1e-6 {
+            return Err(err(format!(
+                "domain: the periodic length along axis {a} ({}) must be a whole number of \
+                 resolution.d0 = {d0}, with the bounds on the particle lattice",
+                dhi[a] - dlo[a]
+            )));
+        }
+    }
+    let mut report = SetupReport::default();
+    let mut fluid = FluidSet::<D>::default();
+    let mut seen = HashSet::new();
+    let tol = 1e-9 * d0;
+    for (ri, region) in case.fluid.regions.iter().enumerate() {
+        let vel = v(&region.velocity);
+        for idx in lattice.points_in(&v(&region.min), &v(&region.max)) {
+            if !seen.insert(idx) {
+                continue;
+            }
+            let x = lattice.point(&idx);
+            if let Some((s, _, k)) = solids.distance(&x) {
+                if s < -tol && !region.carve {
+                    return Err(err(format!(
+                        "fluid.regions[{ri}] overlaps walls[{k}]: the point {:?} lies {:.3e} m \
+                         inside the solid; move the region clear of the wall, or set \
+                         `carve: true` on the region to fill around the solids",
+                        x.as_slice(),
+                        -s
+                    )));
+                }
+                if s < 0.5 * d0 - tol {
+                    report.dropped += 1;
+                    continue;
+                }
+            }
+            fluid.push(x, vel, case.fluid.density);
+        }
+    }
+    if fluid.is_empty() {
+        return Err(err("fluid.regions: no fluid particle lies in the regions clear of the walls; check the region boxes against resolution.d0".into()));
+    }
+    // Walls on the lattice over the domain padded by one support on non-periodic axes.
+    let mut walls = WallSet::<D>::default();
+    if !solids.shapes.is_empty() {
+        let mut lo = dlo;
+        let mut hi = dhi;
+        for k in 0..D {
+            if !case.domain.periodic.contains(&k) {
+                lo[k] -= support;
+                hi[k] += support;
+            }
+        }
+        for idx in lattice.points_in(&lo, &hi) {
+            let x = lattice.point(&idx);
+            let (s, n, k) = solids.distance(&x).expect("solids are not empty");
+            if s < 0.0 && -s < support {
+                walls.push(x, n, -s, k as u16);
+            }
+        }
+    }
+    report.fluid = fluid.len();
+    report.walls = walls.len();
+    Ok((fluid, walls, report))
+}

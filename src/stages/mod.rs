@@ -1,1 +1,56 @@
-//! (module under construction in this commit series)
+//! Pipeline stages: one `run()` per stage, files passed between stages through
+//! `outputs/<case>/<stage>/`, and a stage skipped when the hash of its inputs (the resolved
+//! configuration and the code version) matches the one its last complete run recorded.
+//! This is the only code that knows the file names in outputs/.
+
+pub mod simulate;
+
+use std::path::{Path, PathBuf};
+
+/// Where a stage of a case writes.
+pub fn stage_dir(out_root: &Path, case: &str, stage: &str) -> PathBuf {
+    out_root.join(case).join(stage)
+}
+
+/// FNV-1a 64-bit hash: stable across runs and platforms (unlike std's RandomState).
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf29ce484222325;
+    for b in bytes {
+        h ^= *b as u64;
+        h = h.wrapping_mul(0x100000001b3);
+    }
+    h
+}
+
+const MARKER: &str = "stage.json";
+
+/// The input hash recorded by the stage's last complete run, if any.
+pub fn recorded_hash(dir: &Path) -> Option<u64> {
+    let text = std::fs::read_to_string(dir.join(MARKER)).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    if v.get("complete")?.as_bool()? {
+        u64::from_str_radix(v.get("input_hash")?.as_str()?, 16).ok()
+    } else {
+        None
+    }
+}
+
+/// Mark the stage incomplete before it starts writing, so an interrupted run is redone.
+pub fn mark_started(dir: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    match std::fs::remove_file(dir.join(MARKER)) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
+        _ => Ok(()),
+    }
+}
+
+/// Record a complete run with its input hash.
+pub fn mark_complete(dir: &Path, hash: u64, extra: serde_json::Value) -> Result<(), crate::io::IoError> {
+    let v = serde_json::json!({
+        "complete": true,
+        "input_hash": format!("{hash:016x}"),
+        "code_version": env!("CARGO_PKG_VERSION"),
+        "run": extra,
+    });
+    crate::io::write_atomic(&dir.join(MARKER), serde_json::to_string_pretty(&v).unwrap_or_default().as_bytes())
+}

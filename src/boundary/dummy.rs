@@ -1,0 +1,76 @@
+//! Conventional fixed dummy particles, Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057,
+//! eqs. 22–27, adapted to the implicit solve so that the comparison is fair: the wall pressure is
+//! an unknown of the same PPE with the row p_w − Σ_f w̃_wf p_f = ρ₀ (g − a_w)·Σ_f w̃_wf r_wf
+//! (Shepard weights over fluid neighbours of the wall particle itself, r_wf = x_w − x_f); the
+//! wall velocity is the same β-blend (eq. 12) of the extrapolated fluid velocity in the viscous
+//! term, and the wall's own velocity in the divergence (the usual ISPH treatment of fixed wall
+//! particles, which imposes no-penetration through the PPE source).
+
+use super::{mirror_velocity, shepard_fluid, Row};
+use crate::isph::{Neighborhood, Params};
+use crate::particles::WallSet;
+use crate::Vector;
+use rayon::prelude::*;
+
+pub(super) fn update_velocities<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &mut WallSet<D>,
+    fluid_vel: &[Vector<D>],
+) {
+    let out: Vec<(Vector<D>, bool)> = (0..walls.len())
+        .into_par_iter()
+        .map(|w| {
+            let (vv, wet) = shepard_fluid(par, nb, &walls.pos[w], w, fluid_vel);
+            let uw = walls.wall_vel[w];
+            match vv {
+                Some(vv) => (uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta), !wet),
+                None => (uw, true),
+            }
+        })
+        .collect();
+    for (w, (visc, dry)) in out.into_iter().enumerate() {
+        walls.vel_visc[w] = visc;
+        walls.vel_div[w] = walls.wall_vel[w];
+        walls.dry[w] = dry;
+    }
+}
+
+pub(super) fn pressure_rows<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+) -> Vec<Row> {
+    let nf = nb.n_fluid;
+    (0..walls.len())
+        .into_par_iter()
+        .map(|w| {
+            let me = (nf + w) as u32;
+            if walls.dry[w] {
+                return (vec![(me, 1.0)], 0.0);
+            }
+            let xw = walls.pos[w];
+            let mut entries = Vec::new();
+            let mut sum = 0.0;
+            let mut moment = Vector::<D>::zeros();
+            for &j in nb.walls.of(w) {
+                let j = j as usize;
+                if nb.is_wall(j) {
+                    continue;
+                }
+                let rwf = par.periodic.displacement(&xw, &nb.all_pos[j]);
+                let wgt = par.volume * par.kernel.w(rwf.norm());
+                if wgt > 0.0 {
+                    entries.push((j as u32, wgt));
+                    sum += wgt;
+                    moment += rwf * wgt;
+                }
+            }
+            for e in entries.iter_mut() {
+                e.1 = -e.1 / sum;
+            }
+            entries.push((me, 1.0));
+            (entries, par.rho0 * par.accel.dot(&(moment / sum)))
+        })
+        .collect()
+}

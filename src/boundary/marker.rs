@@ -1,0 +1,152 @@
+//! Virtual markers (paper §3): each wall particle w has a marker x_v = x_w + 2 d n̂ mirrored
+//! across the wall surface; velocity and pressure at the marker are normalised SPH
+//! interpolations (eqs. 6–8), and the wall particle takes
+//! - the β-blend of the mirrored (slip) and point-reflected (no-slip) marker velocity (eq. 12)
+//!   in the viscous term, and the unmirrored marker velocity in the divergence of the PPE
+//!   source, so that no-penetration is imposed once, by the Neumann row (DESIGN §2);
+//! - the pressure of the Neumann condition (eqs. 15–16). With n̂ pointing into the fluid and
+//!   the wall particle a distance 2d behind its marker, ∂p/∂n̂ = ρ₀ f·n̂ reads
+//!   p_w = p_v − 2dρ₀ f_v·n̂ (DESIGN §2: under a floor f·n̂ = −g, so p_w = p_v + 2dρ₀g).
+//!   We take f_v = (u*_v − u_wall)/Δt, the marker's predictor acceleration (ν∇²u + g) plus the
+//!   normal velocity still to be removed; it equals the paper's f_v when u_n = 0 at the wall
+//!   (eq. 13), and keeps eq. 13 enforced after an impact.
+//!
+//! p_v is interpolated over fluid *and* wet wall neighbours, the wall pressures being unknowns
+//! of the same solve: a Shepard sum over fluid alone is biased towards the interior and lowers
+//! the hydrostatic gradient by about 20 % (DESIGN §2). The weights are those of eq. 7 corrected
+//! to first order (moving least squares, exact for a linear field), because near the free
+//! surface the support is truncated and the plain normalised sum is biased towards the deeper,
+//! higher-pressure particles; where the moment matrix is ill-conditioned they fall back to eq. 7.
+
+use super::{shepard_fluid, Row};
+use crate::isph::{Neighborhood, Params};
+use crate::particles::WallSet;
+use crate::{Matrix, Vector};
+use rayon::prelude::*;
+
+/// Eq. 12: v'_w = β M v + (1 − β) R v with M = I − 2 n nᵀ (eq. 10) and R = −I (eq. 11),
+/// applied to the velocity relative to the wall.
+pub fn mirror_velocity<const D: usize>(v: &Vector<D>, n: &Vector<D>, beta: f64) -> Vector<D> {
+    let m = Matrix::<D>::identity() - n * n.transpose() * 2.0;
+    m * v * beta - v * (1.0 - beta)
+}
+
+pub(super) fn update_velocities<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &mut WallSet<D>,
+    fluid_vel: &[Vector<D>],
+) {
+    let out: Vec<(Vector<D>, Vector<D>, bool)> = (0..walls.len())
+        .into_par_iter()
+        .map(|w| {
+            let (vv, wet) = shepard_fluid(par, nb, &walls.marker[w], w, fluid_vel);
+            let uw = walls.wall_vel[w];
+            match vv {
+                Some(vv) => (uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta), vv, !wet),
+                None => (uw, uw, true),
+            }
+        })
+        .collect();
+    for (w, (visc, div, dry)) in out.into_iter().enumerate() {
+        walls.vel_visc[w] = visc;
+        walls.vel_div[w] = div;
+        walls.dry[w] = dry;
+    }
+}
+
+pub(super) fn pressure_rows<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    u_star: &[Vector<D>],
+    dt: f64,
+) -> Vec<Row> {
+    let nf = nb.n_fluid;
+    (0..walls.len())
+        .into_par_iter()
+        .map(|w| {
+            let me = (nf + w) as u32;
+            if walls.dry[w] {
+                return (vec![(me, 1.0)], 0.0);
+            }
+            let xv = walls.marker[w];
+            let mut entries = mls_weights(par, nb, walls, &xv, w);
+            // Row: p_w − Σ_j w_vj p_j = −2dρ₀ f_v·n̂ (eqs. 6, 16).
+            for e in entries.iter_mut() {
+                e.1 = -e.1;
+            }
+            entries.push((me, 1.0));
+            let us = shepard_fluid(par, nb, &xv, w, u_star).0.unwrap_or(walls.wall_vel[w]);
+            let f_n = (us - walls.wall_vel[w]).dot(&walls.normal[w]) / dt;
+            (entries, -2.0 * walls.dist[w] * par.rho0 * f_n)
+        })
+        .collect()
+}
+
+/// Interpolation weights at x_v over fluid and wet wall neighbours: Shepard weights w̃_j
+/// (eq. 7) with the linear MLS correction w_j = w̃_j [1 − r̄ᵀ C⁻¹ (r_j − r̄)], r_j = x_j − x_v,
+/// r̄ = Σ w̃_j r_j, C = Σ w̃_j (r_j − r̄)(r_j − r̄)ᵀ, so that Σ w_j = 1 and Σ w_j r_j = 0.
+fn mls_weights<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    xv: &Vector<D>,
+    w: usize,
+) -> Vec<(u32, f64)> {
+    let nf = nb.n_fluid;
+    let mut pts: Vec<(u32, f64, Vector<D>)> = Vec::with_capacity(nb.walls.of(w).len());
+    let mut sum = 0.0;
+    for &j in nb.walls.of(w) {
+        let ju = j as usize;
+        if ju >= nf && walls.dry[ju - nf] {
+            continue;
+        }
+        let r = par.periodic.displacement(&nb.all_pos[ju], xv);
+        let wgt = par.kernel.w(r.norm());
+        if wgt > 0.0 {
+            pts.push((j, wgt, r));
+            sum += wgt;
+        }
+    }
+    let mut mean = Vector::<D>::zeros();
+    for p in pts.iter_mut() {
+        p.1 /= sum;
+        mean += p.2 * p.1;
+    }
+    let mut c = Matrix::<D>::zeros();
+    for (_, wt, r) in &pts {
+        let d = r - mean;
+        c += d * d.transpose() * *wt;
+    }
+    let h2 = par.kernel.h * par.kernel.h;
+    let corr = crate::linalg::small::inverse(&(c / h2), MLS_MIN_DET).map(|ci| ci / h2);
+    pts.into_iter()
+        .map(|(j, wt, r)| match &corr {
+            Some(ci) => (j, wt * (1.0 - mean.dot(&(ci * (r - mean))))),
+            None => (j, wt),
+        })
+        .collect()
+}
+
+/// Smallest det(C/h²) for which the first-order correction is used (a full support gives
+/// about 0.3 in 2D; a marker with neighbours on a line only gives ~0).
+const MLS_MIN_DET: f64 = 1e-3;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mirror_limits_are_slip_and_no_slip() {
+        let n = Vector::<2>::new(0.0, 1.0);
+        let v = Vector::<2>::new(2.0, -1.0);
+        // β = 1: tangential kept, normal reversed (eq. 9).
+        assert_eq!(mirror_velocity(&v, &n, 1.0), Vector::<2>::new(2.0, 1.0));
+        // β = 0: point reflection (eq. 11).
+        assert_eq!(mirror_velocity(&v, &n, 0.0), Vector::<2>::new(-2.0, 1.0));
+        // The normal component is always reversed; the tangential scales as 2β − 1.
+        let m = mirror_velocity(&v, &n, 0.8);
+        assert!((m - Vector::<2>::new(2.0 * 0.6, 1.0)).norm() < 1e-15);
+    }
+}

@@ -1,0 +1,226 @@
+//! The file schema as serde structs, close to the YAML. Numbers are [`Num`] so that a wrong
+//! type is reported by the validator together with the expected range and unit.
+
+use super::model::{BoundaryKind, FreeSurfaceRule, GaugeKind, StageName, Turbulence};
+use crate::kernel::KernelKind;
+use serde::de::{self, Deserializer, Visitor};
+use serde::Deserialize;
+use std::fmt;
+
+/// A value where a number is expected, kept as written when it is not one.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Num {
+    Value(f64),
+    /// A string, such as `high` or `2 cm`.
+    Text(String),
+    /// Something else, already described for messages (`true`, `a list`).
+    Other(String),
+}
+
+impl<'de> Deserialize<'de> for Num {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_any(NumVisitor)
+    }
+}
+
+struct NumVisitor;
+
+impl<'de> Visitor<'de> for NumVisitor {
+    type Value = Num;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a number")
+    }
+    fn visit_f64<E>(self, v: f64) -> Result<Num, E> {
+        Ok(Num::Value(v))
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<Num, E> {
+        Ok(Num::Value(v as f64))
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<Num, E> {
+        Ok(Num::Value(v as f64))
+    }
+    fn visit_str<E>(self, v: &str) -> Result<Num, E> {
+        Ok(Num::Text(v.to_owned()))
+    }
+    fn visit_bool<E>(self, v: bool) -> Result<Num, E> {
+        Ok(Num::Other(v.to_string()))
+    }
+    fn visit_unit<E>(self) -> Result<Num, E> {
+        Ok(Num::Other("nothing (null)".into()))
+    }
+    fn visit_seq<A: de::SeqAccess<'de>>(self, _seq: A) -> Result<Num, A::Error> {
+        Ok(Num::Other("a list".into()))
+    }
+    fn visit_map<A: de::MapAccess<'de>>(self, _map: A) -> Result<Num, A::Error> {
+        Ok(Num::Other("a mapping".into()))
+    }
+}
+
+pub type Vector = Vec<Num>;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    pub version: Num,
+    pub case: String,
+    pub description: Option<String>,
+    pub dimension: Num,
+    pub fluid: Fluid,
+    #[serde(default)]
+    pub walls: Vec<Wall>,
+    pub domain: Option<Domain>,
+    pub resolution: Resolution,
+    pub simulate: Simulate,
+    pub output: Option<Output>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Fluid {
+    pub density: Option<Num>,
+    pub viscosity: Option<Num>,
+    pub gravity: Option<Num>,
+    pub body_force: Option<Vector>,
+    pub regions: Vec<Region>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Region {
+    pub min: Vector,
+    pub max: Vector,
+    pub velocity: Option<Vector>,
+    pub carve: Option<bool>,
+}
+
+/// One wall item: exactly one of the three must be given (checked by the validator).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wall {
+    pub tank: Option<Tank>,
+    pub r#box: Option<SolidBox>,
+    pub plane: Option<Plane>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tank {
+    pub min: Vector,
+    pub max: Vector,
+    pub open_top: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolidBox {
+    pub min: Vector,
+    pub max: Vector,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plane {
+    pub point: Vector,
+    pub normal: Vector,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Domain {
+    #[serde(default)]
+    pub periodic: Vec<String>,
+    pub min: Option<Vector>,
+    pub max: Option<Vector>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Resolution {
+    pub d0: Num,
+    pub h_over_d0: Option<Num>,
+    pub kernel: Option<KernelKind>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulate {
+    pub end_time: Num,
+    pub boundary: Option<BoundaryKind>,
+    pub beta: Option<Num>,
+    pub alpha: Option<Num>,
+    pub alpha_tau: Option<Num>,
+    pub turbulence: Option<Turbulence>,
+    pub smagorinsky: Option<Num>,
+    #[serde(default)]
+    pub free_surface: FreeSurface,
+    pub shifting: Option<Shifting>,
+    #[serde(default)]
+    pub solver: Solver,
+    #[serde(default)]
+    pub time_step: TimeStep,
+    #[serde(default)]
+    pub blow_up: BlowUp,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FreeSurface {
+    pub rule: Option<FreeSurfaceRule>,
+    pub threshold: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Shifting {
+    pub coefficient: Option<Num>,
+    pub max_fraction: Option<Num>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Solver {
+    pub tolerance: Option<Num>,
+    pub max_iterations: Option<Num>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimeStep {
+    pub cfl: Option<Num>,
+    pub viscous: Option<Num>,
+    pub force: Option<Num>,
+    pub max: Option<Num>,
+    pub fixed: Option<Num>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BlowUp {
+    pub max_density_error: Option<Num>,
+    pub max_speed: Option<Num>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    pub frame_interval: Option<Num>,
+    #[serde(default)]
+    pub gauges: Vec<Gauge>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Gauge {
+    pub name: String,
+    pub kind: GaugeKind,
+    pub at: Vector,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pipeline {
+    pub version: Num,
+    pub case: String,
+    pub stages: Option<Vec<StageName>>,
+}

@@ -1,0 +1,169 @@
+//! The `simulate` section: methods, relaxation, free surface, shifting, solver and time step.
+
+use super::check::{real, real_or, whole, Checked, Issue, Range, Unit};
+use super::model::{self, FreeSurfaceRule};
+use super::path::YamlPath;
+use super::raw;
+
+pub fn simulate(raw: &raw::Simulate, path: &YamlPath, dim: usize) -> Checked<model::Simulate> {
+    let at = |key: &str| path.key(key);
+    let plain = |num: Option<&raw::Num>, default: f64, key: &str, range: Range| {
+        real_or(num, default, &at(key), range, Unit::Plain)
+    };
+    let relaxation = match (&raw.alpha, &raw.alpha_tau) {
+        (Some(_), Some(_)) => {
+            return Err(Issue::new(
+                &at("alpha_tau"),
+                "alpha and alpha_tau are exclusive; give one of them",
+            ))
+        }
+        (Some(alpha), None) => {
+            model::Relaxation::Alpha(real(alpha, &at("alpha"), Range::UNIT, Unit::Plain)?)
+        }
+        (None, Some(tau)) => {
+            model::Relaxation::Tau(real(tau, &at("alpha_tau"), Range::POSITIVE, Unit::Second)?)
+        }
+        (None, None) => model::Relaxation::Alpha(0.1),
+    };
+    Ok(model::Simulate {
+        end_time: real(
+            &raw.end_time,
+            &at("end_time"),
+            Range::POSITIVE,
+            Unit::Second,
+        )?,
+        boundary: raw.boundary.unwrap_or(model::BoundaryKind::VirtualMarker),
+        beta: plain(raw.beta.as_ref(), 0.8, "beta", Range::UNIT)?,
+        relaxation,
+        turbulence: raw.turbulence.unwrap_or(model::Turbulence::None),
+        smagorinsky: plain(
+            raw.smagorinsky.as_ref(),
+            0.12,
+            "smagorinsky",
+            Range::open(0.0, 1.0),
+        )?,
+        free_surface: free_surface(&raw.free_surface, &at("free_surface"), dim)?,
+        shifting: raw
+            .shifting
+            .as_ref()
+            .map(|s| shifting(s, &at("shifting")))
+            .transpose()?,
+        solver: solver(&raw.solver, &at("solver"))?,
+        time_step: time_step(&raw.time_step, &at("time_step"))?,
+        blow_up: blow_up(&raw.blow_up, &at("blow_up"))?,
+    })
+}
+
+fn free_surface(
+    raw: &raw::FreeSurface,
+    path: &YamlPath,
+    dim: usize,
+) -> Checked<model::FreeSurface> {
+    let rule = raw.rule.unwrap_or(FreeSurfaceRule::Divergence);
+    let default = match (rule, dim) {
+        (FreeSurfaceRule::Divergence, 2) => 1.5,
+        (FreeSurfaceRule::Divergence, _) => 2.4,
+        (FreeSurfaceRule::Density, _) => 0.97,
+    };
+    let threshold = real_or(
+        raw.threshold.as_ref(),
+        default,
+        &path.key("threshold"),
+        Range::POSITIVE,
+        Unit::Plain,
+    )?;
+    Ok(model::FreeSurface { rule, threshold })
+}
+
+fn shifting(raw: &raw::Shifting, path: &YamlPath) -> Checked<model::Shifting> {
+    Ok(model::Shifting {
+        coefficient: real_or(
+            raw.coefficient.as_ref(),
+            0.2,
+            &path.key("coefficient"),
+            Range::closed(0.0, 10.0),
+            Unit::Plain,
+        )?,
+        max_fraction: real_or(
+            raw.max_fraction.as_ref(),
+            0.1,
+            &path.key("max_fraction"),
+            Range::left_open(0.0, 0.5),
+            Unit::Plain,
+        )?,
+    })
+}
+
+fn solver(raw: &raw::Solver, path: &YamlPath) -> Checked<model::Solver> {
+    let max_iterations = match &raw.max_iterations {
+        Some(num) => whole(num, &path.key("max_iterations"), 1)?,
+        None => 2000,
+    };
+    Ok(model::Solver {
+        tolerance: real_or(
+            raw.tolerance.as_ref(),
+            1.0e-6,
+            &path.key("tolerance"),
+            Range::left_open(0.0, 0.1),
+            Unit::Plain,
+        )?,
+        max_iterations: usize::try_from(max_iterations).map_err(|_| {
+            Issue::new(
+                &path.key("max_iterations"),
+                "expected a smaller whole number",
+            )
+        })?,
+    })
+}
+
+fn time_step(raw: &raw::TimeStep, path: &YamlPath) -> Checked<model::TimeStep> {
+    let plain = |num: Option<&raw::Num>, default: f64, key: &str, range: Range| {
+        real_or(num, default, &path.key(key), range, Unit::Plain)
+    };
+    Ok(model::TimeStep {
+        cfl: plain(raw.cfl.as_ref(), 0.25, "cfl", Range::left_open(0.0, 1.0))?,
+        viscous: plain(
+            raw.viscous.as_ref(),
+            0.125,
+            "viscous",
+            Range::left_open(0.0, 0.5),
+        )?,
+        force: plain(
+            raw.force.as_ref(),
+            0.25,
+            "force",
+            Range::left_open(0.0, 1.0),
+        )?,
+        max: real_or(
+            raw.max.as_ref(),
+            0.01,
+            &path.key("max"),
+            Range::POSITIVE,
+            Unit::Second,
+        )?,
+        fixed: raw
+            .fixed
+            .as_ref()
+            .map(|num| real(num, &path.key("fixed"), Range::POSITIVE, Unit::Second))
+            .transpose()?,
+    })
+}
+
+fn blow_up(raw: &raw::BlowUp, path: &YamlPath) -> Checked<model::BlowUp> {
+    Ok(model::BlowUp {
+        max_density_error: real_or(
+            raw.max_density_error.as_ref(),
+            0.2,
+            &path.key("max_density_error"),
+            Range::POSITIVE,
+            Unit::Plain,
+        )?,
+        max_speed: real_or(
+            raw.max_speed.as_ref(),
+            100.0,
+            &path.key("max_speed"),
+            Range::POSITIVE,
+            Unit::Speed,
+        )?,
+    })
+}

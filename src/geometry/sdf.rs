@@ -1,0 +1,156 @@
+//! Signed distance to analytic solids: negative inside the solid, positive in the fluid.
+//! The gradient of the distance is the unit normal pointing into the fluid, so the closest
+//! surface point of x is x − s(x) n̂(x); outside a box corner it is the corner itself, which
+//! makes virtual markers of corner wall particles reflect through the corner (DESIGN §2).
+
+use crate::config::model::Solid;
+use crate::Vector;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape<const D: usize> {
+    /// Solid outside the interior box [lo, hi]; an infinite `hi` on an axis leaves that side open.
+    Tank { lo: Vector<D>, hi: Vector<D> },
+    /// Solid box [lo, hi].
+    Box { lo: Vector<D>, hi: Vector<D> },
+    /// Solid half-space {x : (x − point)·normal < 0}; `normal` is a unit vector into the fluid.
+    Plane { point: Vector<D>, normal: Vector<D> },
+}
+
+/// Signed distance of x to the box [lo, hi] (negative inside) and its gradient.
+fn box_distance<const D: usize>(x: &Vector<D>, lo: &Vector<D>, hi: &Vector<D>) -> (f64, Vector<D>) {
+    // Per axis: q = distance outside the slab (negative inside), and the outward sign.
+    let mut q = Vector::<D>::zeros();
+    let mut sign = Vector::<D>::zeros();
+    for k in 0..D {
+        let below = lo[k] - x[k];
+        let above = x[k] - hi[k];
+        if above > below {
+            q[k] = above;
+            sign[k] = 1.0;
+        } else {
+            q[k] = below;
+            sign[k] = -1.0;
+        }
+    }
+    let outside = q.map(|v| v.max(0.0));
+    let n_out = outside.norm();
+    if n_out > 0.0 {
+        let g = outside.component_mul(&sign) / n_out;
+        (n_out, g)
+    } else {
+        let (k, &m) = q
+            .iter()
+            .enumerate()
+            .fold((0, &f64::NEG_INFINITY), |best, (k, v)| if *v > *best.1 { (k, v) } else { best });
+        let mut g = Vector::<D>::zeros();
+        g[k] = sign[k];
+        (m, g)
+    }
+}
+
+impl<const D: usize> Shape<D> {
+    pub fn from_config(s: &Solid) -> Self {
+        let v = |c: &[f64]| Vector::<D>::from_iterator(c.iter().copied());
+        match s {
+            Solid::Tank { min, max, open_top } => {
+                let mut hi = v(max);
+                if *open_top {
+                    hi[D - 1] = f64::INFINITY;
+                }
+                Shape::Tank { lo: v(min), hi }
+            }
+            Solid::Box { min, max } => Shape::Box { lo: v(min), hi: v(max) },
+            Solid::Plane { point, normal } => Shape::Plane {
+                point: v(point),
+                normal: v(normal).normalize(),
+            },
+        }
+    }
+
+    /// (signed distance, unit normal into the fluid) at x.
+    pub fn distance(&self, x: &Vector<D>) -> (f64, Vector<D>) {
+        match self {
+            Shape::Tank { lo, hi } => {
+                let (s, g) = box_distance(x, lo, hi);
+                (-s, -g)
+            }
+            Shape::Box { lo, hi } => box_distance(x, lo, hi),
+            Shape::Plane { point, normal } => ((x - point).dot(normal), *normal),
+        }
+    }
+}
+
+/// The union of a case's solids.
+#[derive(Debug, Clone, Default)]
+pub struct Solids<const D: usize> {
+    pub shapes: Vec<Shape<D>>,
+}
+
+impl<const D: usize> Solids<D> {
+    pub fn from_config(walls: &[Solid]) -> Self {
+        Solids {
+            shapes: walls.iter().map(Shape::from_config).collect(),
+        }
+    }
+
+    /// Signed distance to the union (min over shapes), its normal, and the index of the shape.
+    /// None when there are no solids.
+    pub fn distance(&self, x: &Vector<D>) -> Option<(f64, Vector<D>, usize)> {
+        self.shapes
+            .iter()
+            .enumerate()
+            .map(|(k, s)| {
+                let (d, n) = s.distance(x);
+                (d, n, k)
+            })
+            .fold(None, |best, c| match best {
+                Some(b) if b.0 <= c.0 => Some(b),
+                _ => Some(c),
+            })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    type V2 = Vector<2>;
+
+    #[test]
+    fn tank_wall_normals_point_into_the_fluid_and_corners_reflect_through_the_corner() {
+        let t = Shape::Tank {
+            lo: V2::new(0.0, 0.0),
+            hi: V2::new(1.0, f64::INFINITY),
+        };
+        let (d, n) = t.distance(&V2::new(0.5, -0.1));
+        assert!((d + 0.1).abs() < 1e-15 && (n - V2::new(0.0, 1.0)).norm() < 1e-15);
+        let (d, n) = t.distance(&V2::new(1.2, 0.5));
+        assert!((d + 0.2).abs() < 1e-15 && (n - V2::new(-1.0, 0.0)).norm() < 1e-15);
+        // Corner: closest point is the corner (0, 0); marker x + 2|d| n is the point reflection.
+        let x = V2::new(-0.03, -0.04);
+        let (d, n) = t.distance(&x);
+        assert!((d + 0.05).abs() < 1e-15);
+        let marker = x + n * (2.0 * -d);
+        assert!((marker - V2::new(0.03, 0.04)).norm() < 1e-15);
+        // Inside the fluid the distance is positive, to the nearest wall.
+        let (d, _) = t.distance(&V2::new(0.1, 5.0));
+        assert!((d - 0.1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn box_and_plane_distances() {
+        let b = Shape::Box {
+            lo: V2::new(0.0, 0.0),
+            hi: V2::new(1.0, 1.0),
+        };
+        let (d, n) = b.distance(&V2::new(0.5, 0.9));
+        assert!((d + 0.1).abs() < 1e-15 && (n - V2::new(0.0, 1.0)).norm() < 1e-15);
+        let (d, n) = b.distance(&V2::new(0.5, -0.25));
+        assert!((d - 0.25).abs() < 1e-15 && (n - V2::new(0.0, -1.0)).norm() < 1e-15);
+        let p = Shape::Plane {
+            point: V2::new(0.0, 0.0),
+            normal: V2::new(-0.5, 3f64.sqrt() / 2.0),
+        };
+        let (d, _) = p.distance(&V2::new(1.0, 0.0));
+        assert!((d + 0.5).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,51 @@
+//! Step 4 (DESIGN §2): u^{n+1} = u* − Δt/ρ₀ ∇p^{n+1}, with the pressure gradient over fluid
+//! and wet wall neighbours (dry walls are air, like the space above a free surface) in the
+//! symmetric, difference or kernel-corrected difference form.
+
+use super::{GradientForm, Neighborhood, Params};
+use crate::{Matrix, Vector};
+use rayon::prelude::*;
+
+/// ∇p_i/ρ₀ for every fluid particle; `p` holds fluid then wall pressures.
+pub fn pressure_accel<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    p: &[f64],
+    dry: &[bool],
+) -> Vec<Vector<D>> {
+    (0..nb.n_fluid)
+        .into_par_iter()
+        .map(|i| {
+            let xi = nb.all_pos[i];
+            let mut g = Vector::<D>::zeros();
+            let mut m = Matrix::<D>::zeros();
+            for &j in nb.fluid.of(i) {
+                let j = j as usize;
+                if j == i || (nb.is_wall(j) && dry[j - nb.n_fluid]) {
+                    continue;
+                }
+                let rij = par.periodic.displacement(&xi, &nb.all_pos[j]);
+                let s = match par.gradient {
+                    GradientForm::Symmetric => p[i] + p[j],
+                    GradientForm::Difference | GradientForm::Corrected => p[j] - p[i],
+                };
+                let gw = par.kernel.grad(&rij, rij.norm());
+                g += gw * s;
+                m -= rij * gw.transpose();
+            }
+            let g = g * par.volume;
+            let l = if par.gradient == GradientForm::Corrected {
+                correction(&(m * par.volume))
+            } else {
+                Matrix::<D>::identity()
+            };
+            l * g / par.rho0
+        })
+        .collect()
+}
+
+/// L = M⁻¹ for the moment matrix M = Σ_j V x_ji ⊗ ∇W_ij (M = I on a full lattice); the identity
+/// where M is too ill-conditioned to invert (a particle with very few neighbours).
+pub(super) fn correction<const D: usize>(m: &Matrix<D>) -> Matrix<D> {
+    crate::linalg::small::inverse(m, 0.1).unwrap_or_else(Matrix::<D>::identity)
+}

@@ -1,0 +1,82 @@
+//! Blow-up detection: NaN, particles leaving the domain, density error or speed beyond their
+//! bounds stop the run with the step, the quantity and the probable cause.
+
+use super::{Params, State};
+use crate::Vector;
+
+#[derive(Debug, thiserror::Error)]
+#[error("blow-up at step {step} (t = {time:.6} s): {quantity}: {detail}. Probable cause: {cause}")]
+pub struct BlowUpError {
+    pub step: u64,
+    pub time: f64,
+    pub quantity: String,
+    pub detail: String,
+    pub cause: String,
+}
+
+fn first_bad<const D: usize>(v: &[Vector<D>]) -> Option<usize> {
+    v.iter().position(|x| !x.iter().all(|c| c.is_finite()))
+}
+
+/// Check the state after a step; `density_error` is the largest |ρ*/ρ_ref,i − 1|.
+pub fn check<const D: usize>(
+    par: &Params<D>,
+    st: &State<D>,
+    density_error: f64,
+    u_max: f64,
+) -> Result<(), BlowUpError> {
+    let fail = |quantity: &str, detail: String, cause: &str| BlowUpError {
+        step: st.step,
+        time: st.time,
+        quantity: quantity.into(),
+        detail,
+        cause: cause.into(),
+    };
+    let f = &st.fluid;
+    let nan_cause = "the pressure solve diverged or Δt is beyond the stability limit; \
+                     lower simulate.time_step.cfl (or the fixed Δt) and check simulate.solver";
+    if let Some(i) = first_bad(&f.vel).or_else(|| first_bad(&f.pos)) {
+        return Err(fail("velocity/position", format!("not finite for particle {}", f.id[i]), nan_cause));
+    }
+    if let Some(i) = f.p.iter().position(|p| !p.is_finite()) {
+        return Err(fail("pressure", format!("not finite for particle {}", f.id[i]), nan_cause));
+    }
+    for (i, x) in f.pos.iter().enumerate() {
+        if (0..D).any(|k| x[k] < par.domain_lo[k] || x[k] > par.domain_hi[k]) {
+            return Err(fail(
+                "position",
+                format!(
+                    "particle {} at {:?} left the domain {:?}..{:?}",
+                    f.id[i],
+                    x.as_slice(),
+                    par.domain_lo.as_slice(),
+                    par.domain_hi.as_slice()
+                ),
+                "it passed through a wall (too few wall layers, or Δt too large for the \
+                 impact speed) or the domain bounds are too tight",
+            ));
+        }
+    }
+    if density_error.is_nan() || density_error > par.blow_up.max_density_error {
+        return Err(fail(
+            "density error",
+            format!(
+                "max |ρ*/ρ_ref − 1| = {density_error:.3e} exceeds simulate.blow_up.max_density_error = {}",
+                par.blow_up.max_density_error
+            ),
+            "compression the pressure solve does not remove: α too small, the solver \
+             tolerance too loose, or Δt too large",
+        ));
+    }
+    if u_max > par.blow_up.max_speed {
+        return Err(fail(
+            "speed",
+            format!(
+                "max |u| = {u_max:.3e} m/s exceeds simulate.blow_up.max_speed = {} m/s",
+                par.blow_up.max_speed
+            ),
+            "an instability: lower simulate.time_step.cfl, or raise the bound if such speeds are physical",
+        ));
+    }
+    Ok(())
+}

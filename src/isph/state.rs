@@ -1,0 +1,17 @@
+//! Everything that evolves: particle sets, time, step counter, Δt controller state.
+
+use crate::particles::{FluidSet, WallSet};
+
+#[derive(Debug, Clone)]
+pub struct State<const D: usize> {
+    pub fluid: FluidSet<D>,
+    pub walls: WallSet<D>,
+    pub time: f64,
+    pub step: u64,
+    /// The Δt the next step will take.
+    pub dt: f64,
+    /// Largest explicit force per unit mass |ν∇²u + g| of the last step (Δt force limit).
+    pub f_max: f64,
+    /// Eddy viscosity per fluid particle (zero without SPS).
+    pub nu_t: Vec<f64>,
+}

@@ -1,0 +1,175 @@
+//! One ISPH step from n to n+1 (DESIGN §2, paper §2.2):
+//! 1. predictor u* (viscosity, SPS, gravity);  2. summation density ρ* and free surface;
+//! 3. PPE (eq. 4) with the wall rows (eq. 16), BiCGSTAB;  4. corrector u^{n+1} = u* − Δt∇p/ρ₀,
+//!    r^{n+1} = rⁿ + Δt (uⁿ + u^{n+1})/2;  5. optional shifting;  then the next Δt.
+
+use super::{
+    corrector, density, health, ppe, predictor, shifting, sps, timestep, BlowUpError,
+    Neighborhood, Params, State,
+};
+use crate::boundary;
+use crate::config::model::Turbulence;
+use crate::linalg::{bicgstab, CsrMatrix, SolveOptions};
+use crate::Vector;
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// Wall-clock seconds per phase of one step.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PhaseTimes {
+    pub neighbors: f64,
+    pub assembly: f64,
+    pub solve: f64,
+    pub rest: f64,
+}
+
+impl std::ops::AddAssign for PhaseTimes {
+    fn add_assign(&mut self, o: Self) {
+        self.neighbors += o.neighbors;
+        self.assembly += o.assembly;
+        self.solve += o.solve;
+        self.rest += o.rest;
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepReport {
+    pub dt: f64,
+    pub alpha: f64,
+    pub iterations: usize,
+    pub residual: f64,
+    pub converged: bool,
+    /// Largest density error |ρ*/ρ_ref,i − 1| over the interior (non-surface) fluid particles.
+    pub density_error: f64,
+    pub u_max: f64,
+    /// The Δt limit of the next step (checked against a fixed Δt).
+    pub dt_limit: f64,
+    pub times: PhaseTimes,
+}
+
+fn elapsed(t: &mut Instant) -> f64 {
+    let s = t.elapsed().as_secs_f64();
+    *t = Instant::now();
+    s
+}
+
+pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepReport, BlowUpError> {
+    let dt = st.dt;
+    let nf = st.fluid.len();
+    let mut times = PhaseTimes::default();
+    let mut clock = Instant::now();
+
+    // 1. Predictor, with every operator of the step evaluated at rⁿ.
+    let nb = Neighborhood::for_fluid(par, &st.fluid, &st.walls);
+    times.neighbors += elapsed(&mut clock);
+    boundary::update_velocities(par, &nb, &mut st.walls, &st.fluid.vel);
+    st.nu_t = match par.turbulence {
+        Turbulence::Sps => sps::eddy_viscosity(par, &nb, &st.fluid.vel, &st.walls),
+        Turbulence::None => vec![0.0; nf],
+    };
+    let (u_star, f_max) = predictor::predict(par, &nb, &st.fluid.vel, &st.walls, &st.nu_t, dt);
+
+    // 2. Density and free surface at rⁿ (the density term of eq. 4 corrects accumulated
+    // compression; see ARCHITECTURE.md for why not at r* = rⁿ + Δt u*).
+    boundary::update_velocities(par, &nb, &mut st.walls, &u_star);
+    let (rho, surface) = density::density_and_surface(par, &nb, &st.walls);
+    let alpha = par.alpha(dt);
+
+    // 3. PPE.
+    let grad_est: Vec<Vector<D>> = match std::env::var("WC").as_deref() {
+        Ok("f") => (0..nf).map(|i| (u_star[i] - st.fluid.vel[i]) / dt).collect(),
+        Ok("none") => vec![Vector::<D>::zeros(); nf],
+        _ => st.fluid.grad_p.clone(),
+    };
+    let system = ppe::assemble(
+        par,
+        &nb,
+        &u_star,
+        &st.walls,
+        &rho,
+        &st.fluid.rho_ref,
+        &grad_est,
+        &surface,
+        alpha,
+        dt,
+    );
+    let rhs: Vec<f64> = system.rows.iter().map(|r| r.1).collect();
+    let a = CsrMatrix::from_rows(nf + st.walls.len(), system.rows.into_iter().map(|r| r.0).collect());
+    times.assembly += elapsed(&mut clock);
+    let mut p: Vec<f64> = st.fluid.p.iter().chain(st.walls.p.iter()).copied().collect();
+    let solve = bicgstab(
+        &a,
+        &rhs,
+        &mut p,
+        &SolveOptions {
+            tolerance: par.solver.tolerance,
+            max_iterations: par.solver.max_iterations,
+        },
+    );
+    times.solve += elapsed(&mut clock);
+
+    // 4. Corrector and positions.
+    let grad = corrector::pressure_accel(par, &nb, &p, &st.walls.dry);
+    let u_new: Vec<Vector<D>> = (0..nf).into_par_iter().map(|i| u_star[i] - grad[i] * dt).collect();
+    let mut pos_new: Vec<Vector<D>> = (0..nf)
+        .into_par_iter()
+        .map(|i| if std::env::var("WP").is_ok() { st.fluid.pos[i] + u_new[i] * dt } else { st.fluid.pos[i] + (st.fluid.vel[i] + u_new[i]) * (0.5 * dt) })
+        .collect();
+
+    // 5. Shifting.
+    if let Some(cfg) = &par.shifting {
+        let dr = shifting::shift(par, cfg, &nb, &u_new, &surface, dt);
+        for (x, d) in pos_new.iter_mut().zip(dr) {
+            *x += d;
+        }
+    }
+    for x in pos_new.iter_mut() {
+        *x = par.periodic.wrap(x);
+    }
+
+    let density_error = crate::reduce::max(nf, |i| {
+        if surface[i] {
+            0.0
+        } else {
+            (rho[i] / st.fluid.rho_ref[i] - 1.0).abs()
+        }
+    });
+    st.fluid.pos = pos_new;
+    st.fluid.vel = u_new;
+    st.walls.p = p.split_off(nf);
+    st.fluid.p = p;
+    st.fluid.rho = rho;
+    st.fluid.free_surface = surface;
+    st.fluid.grad_p = grad;
+    st.time += dt;
+    st.step += 1;
+    st.f_max = f_max;
+
+    let u_max = crate::reduce::max(nf, |i| st.fluid.vel[i].norm());
+    let nu_max = par.nu + crate::reduce::max(nf, |i| st.nu_t[i]);
+    let dt_limit = timestep::limit(par, u_max, nu_max, f_max);
+    st.dt = par.time_step.fixed.unwrap_or(dt_limit);
+    times.rest += elapsed(&mut clock);
+
+    health::check(par, st, density_error, u_max)?;
+    if !solve.residual.is_finite() {
+        return Err(BlowUpError {
+            step: st.step,
+            time: st.time,
+            quantity: "pressure solve".into(),
+            detail: format!("residual is {} after {} iterations", solve.residual, solve.iterations),
+            cause: "NaN or inf in the PPE: an unstable Δt or a degenerate particle configuration".into(),
+        });
+    }
+    Ok(StepReport {
+        dt,
+        alpha,
+        iterations: solve.iterations,
+        residual: solve.residual,
+        converged: solve.converged,
+        density_error,
+        u_max,
+        dt_limit,
+        times,
+    })
+}

@@ -1,0 +1,106 @@
+//! A running simulation: parameters, state and the operations the driver, the tests and the
+//! benchmarks share (step, forces on walls, gauges).
+
+use crate::config::model::{Case, Gauge, GaugeKind};
+use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport, WallForce};
+use crate::neighbors;
+use crate::scenario::{self, SetupError, SetupReport};
+use crate::Vector;
+
+/// Fluid particles are re-sorted by cell this often, for memory locality.
+const REORDER_EVERY: u64 = 25;
+
+pub struct Simulation<const D: usize> {
+    pub par: Params<D>,
+    pub state: State<D>,
+    pub setup: SetupReport,
+}
+
+impl<const D: usize> Simulation<D> {
+    pub fn new(case: &Case) -> Result<Self, SetupError> {
+        let par = Params::<D>::from_case(case);
+        let (mut fluid, walls, setup) = scenario::build::<D>(case, par.radius)?;
+        let order = neighbors::cell_order(&fluid.pos, par.radius);
+        fluid.permute(&order);
+        let u0 = fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let nf = fluid.len();
+        let mut walls = walls;
+        let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
+        crate::boundary::update_velocities(&par, &nb, &mut walls, &fluid.vel);
+        let (rho0, _) = isph::density_and_surface(&par, &nb, &walls);
+        fluid.rho_ref = rho0.iter().map(|r| r.min(par.rho_ref)).collect();
+        fluid.rho = rho0;
+        let state = State {
+            fluid,
+            walls,
+            time: 0.0,
+            step: 0,
+            dt: isph::initial_dt(&par, u0),
+            f_max: par.accel.norm(),
+            nu_t: vec![0.0; nf],
+        };
+        Ok(Simulation { par, state, setup })
+    }
+
+    pub fn step(&mut self) -> Result<StepReport, BlowUpError> {
+        if self.state.step > 0 && self.state.step % REORDER_EVERY == 0 {
+            let order = neighbors::cell_order(&self.state.fluid.pos, self.par.radius);
+            self.state.fluid.permute(&order);
+        }
+        isph::step(&self.par, &mut self.state)
+    }
+
+    pub fn neighborhood(&self) -> Neighborhood<D> {
+        Neighborhood::for_fluid(&self.par, &self.state.fluid, &self.state.walls)
+    }
+
+    /// Fluid then wall pressures, the layout of the PPE unknowns.
+    pub fn pressures(&self) -> Vec<f64> {
+        let s = &self.state;
+        s.fluid.p.iter().chain(s.walls.p.iter()).copied().collect()
+    }
+
+    /// Force of the fluid on the wall particles selected by `select(w)`.
+    pub fn wall_force(&self, select: impl Fn(usize) -> bool + Sync) -> WallForce<D> {
+        let nb = self.neighborhood();
+        let s = &self.state;
+        isph::wall_forces(&self.par, &nb, &self.pressures(), &s.fluid.vel, &s.walls, &s.nu_t, select)
+    }
+
+    /// Values of a gauge: pressure [Pa], velocity components [m/s], or water level [m].
+    pub fn gauge(&self, g: &Gauge) -> Vec<f64> {
+        let at = Vector::<D>::from_iterator(g.at.iter().copied());
+        let f = &self.state.fluid;
+        let par = &self.par;
+        match g.kind {
+            GaugeKind::Level => {
+                let z = D - 1;
+                let top = f
+                    .pos
+                    .iter()
+                    .filter(|x| {
+                        let mut d = par.periodic.displacement(x, &at);
+                        d[z] = 0.0;
+                        d.norm() < par.d0
+                    })
+                    .map(|x| x[z] + 0.5 * par.d0)
+                    .fold(at[z], f64::max);
+                vec![top]
+            }
+            GaugeKind::Pressure | GaugeKind::Velocity => {
+                let (mut s, mut p, mut u) = (0.0, 0.0, Vector::<D>::zeros());
+                for i in 0..f.len() {
+                    let w = par.kernel.w(par.periodic.displacement(&at, &f.pos[i]).norm());
+                    s += w;
+                    p += w * f.p[i];
+                    u += f.vel[i] * w;
+                }
+                let s = if s > 0.0 { s } else { 1.0 };
+                match g.kind {
+                    GaugeKind::Pressure => vec![p / s],
+                    _ => (u / s).iter().copied().collect(),
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,40 @@
+//! Shared helpers of the integration tests.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use washout::config::{self, model::Case};
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Load a case of cases/ with `--set`-style overrides.
+pub fn case(name: &str, sets: &[&str]) -> Case {
+    let overrides: Vec<_> = sets
+        .iter()
+        .map(|s| config::parse_override(s).unwrap_or_else(|e| panic!("{e}")))
+        .collect();
+    config::load_case(&root().join("cases").join(name), &overrides).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Read a reference CSV of tests/data: '#' lines are its header comments, then a column row.
+pub fn reference(name: &str) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(root().join("tests/data").join(name)).unwrap();
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.trim().parse().unwrap()).collect())
+        .collect()
+}
+
+/// A fresh, empty folder under the system temp dir.
+pub fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("washout-test-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+pub fn exe() -> &'static Path {
+    Path::new(env!("CARGO_BIN_EXE_washout"))
+}

@@ -1,0 +1,3 @@
+# a list is not a case
+- 1
+- 2

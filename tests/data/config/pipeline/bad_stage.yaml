@@ -1,0 +1,3 @@
+version: 1
+case: cases/dam_break_2d.yaml
+stages: [simulate, mesh]

@@ -1,0 +1,3 @@
+version: 1
+case: cases/nowhere.yaml
+stages: [simulate]

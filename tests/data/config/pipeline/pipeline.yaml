@@ -1,0 +1,2 @@
+version: 1
+case: cases/dam_break_2d.yaml

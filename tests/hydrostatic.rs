@@ -1,0 +1,118 @@
+//! Hydrostatic tanks at rest (core issue): pressure slope within 1 % of ρg, zero level within
+//! one d₀ of the particle surface, wall force within 1 % of the water's weight, no fluid
+//! particle inside a wall, max speed below 1 % of √(gH), surface drift below 0.1 d₀.
+//! Reference: exact hydrostatics (tests/data/hydrostatic_exact_pressure_profile_H1m.csv).
+
+mod common;
+
+use washout::analysis::{fit_hydrostatic, mean_height};
+use washout::config::model::Case;
+use washout::geometry::Solids;
+use washout::simulation::Simulation;
+
+struct Still {
+    slope_ratio: f64,
+    zero_offset_d0: f64,
+    force_ratio: f64,
+    inside_walls: usize,
+    speed_ratio: f64,
+    drift_d0: f64,
+    profile_error: f64,
+}
+
+fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) {
+    let mut sim = Simulation::<D>::new(case).unwrap();
+    let h0 = mean_height(&sim);
+    for _ in 0..steps {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+    }
+    let g = case.fluid.gravity;
+    let fit = fit_hydrostatic(&sim, g);
+    let n = sim.state.fluid.len() as f64;
+    let weight = n * sim.par.mass * g;
+    let f = sim.wall_force(|_| true).total();
+    let solids = Solids::<D>::from_config(&case.walls);
+    let inside = sim
+        .state
+        .fluid
+        .pos
+        .iter()
+        .filter(|x| solids.distance(x).map(|(s, _, _)| s < 0.0).unwrap_or(false))
+        .count();
+    let depth = fit.surface;
+    let u_max = sim.state.fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    // The fitted line against the exact profile of the reference file, rescaled to this depth.
+    let reference = common::reference("hydrostatic_exact_pressure_profile_H1m.csv");
+    let rho = sim.par.rho0;
+    let profile_error = reference
+        .iter()
+        .map(|row| {
+            let (z, p) = (row[0] * depth, row[1] / 9810.0 * rho * g * depth);
+            let fitted = rho * g * fit.slope_ratio * (fit.zero_level - z);
+            ((fitted - p) / (rho * g * depth)).abs()
+        })
+        .fold(0.0, f64::max);
+    (
+        Still {
+            slope_ratio: fit.slope_ratio,
+            zero_offset_d0: (fit.zero_level - fit.surface) / sim.par.d0,
+            force_ratio: f[D - 1] / weight,
+            inside_walls: inside,
+            speed_ratio: u_max / (g * depth).sqrt(),
+            drift_d0: 2.0 * (mean_height(&sim) - h0) / sim.par.d0,
+            profile_error,
+        },
+        sim,
+    )
+}
+
+fn assert_still(tag: &str, s: &Still) {
+    eprintln!(
+        "{tag}: slope/ρg = {:.5}, zero level − surface = {:+.3} d0, wall force/weight = {:.5}, \
+         inside walls = {}, max speed/√(gH) = {:.2e}, drift = {:+.4} d0, profile error = {:.2e}",
+        s.slope_ratio, s.zero_offset_d0, s.force_ratio, s.inside_walls, s.speed_ratio, s.drift_d0, s.profile_error
+    );
+    assert!((s.slope_ratio - 1.0).abs() < 0.01, "{tag}: slope {}", s.slope_ratio);
+    assert!(s.zero_offset_d0.abs() < 1.0, "{tag}: zero level {} d0 off", s.zero_offset_d0);
+    assert!((s.force_ratio - 1.0).abs() < 0.01, "{tag}: wall force/weight {}", s.force_ratio);
+    assert_eq!(s.inside_walls, 0, "{tag}: fluid particles inside walls");
+    assert!(s.speed_ratio < 0.01, "{tag}: max speed {} √(gH)", s.speed_ratio);
+    assert!(s.drift_d0.abs() < 0.1, "{tag}: drift {} d0", s.drift_d0);
+}
+
+#[test]
+fn tank_2d_at_rest_for_ten_thousand_steps() {
+    let case = common::case("hydrostatic_2d.yaml", &[]);
+    let (s, sim) = run_still::<2>(&case, 10_000);
+    assert!(sim.par.d0 * 40.0 <= 1.0 + 1e-12, "H/d0 must be at least 40");
+    assert_still("2D tank", &s);
+}
+
+#[test]
+fn tank_3d_at_rest() {
+    let case = common::case("hydrostatic_3d.yaml", &[]);
+    let (s, _) = run_still::<3>(&case, 1000);
+    assert_still("3D tank", &s);
+}
+
+#[test]
+fn tank_2d_with_a_30_degree_wall() {
+    let case = common::case("hydrostatic_slope_2d.yaml", &[]);
+    let (s, _) = run_still::<2>(&case, 2000);
+    assert_still("30° wall", &s);
+}
+
+/// A fixed box submerged mid-depth: its underside is a lid (wall normal pointing down), and the
+/// force on it is the buoyancy ρ g V (Archimedes), within 1 %.
+#[test]
+fn tank_2d_with_a_submerged_box_lid() {
+    let case = common::case("hydrostatic_lid_2d.yaml", &[]);
+    let (s, sim) = run_still::<2>(&case, 2000);
+    assert_still("submerged box", &s);
+    let walls = &sim.state.walls;
+    let f = sim.wall_force(|w| walls.solid[w] == 1).total();
+    let buoyancy = sim.par.rho0 * case.fluid.gravity * 0.3 * 0.2;
+    eprintln!("box: F = {:?}, buoyancy = {buoyancy}", f.as_slice());
+    assert!((f[1] / buoyancy - 1.0).abs() < 0.01, "box lift {} vs buoyancy {buoyancy}", f[1]);
+    assert!(f[0].abs() < 0.01 * buoyancy, "box horizontal force {}", f[0]);
+}
