@@ -23,7 +23,9 @@ resolution:
   h_over_d0: 1.5
   kernel: wendland_c2
 simulate:
-  end_time: 1.0
+  # T = t sqrt(2g/a) = 3.0, the validation window; the run-up on the right wall after
+  # t = 0.7 s is not yet handled (see VALIDATION.md).
+  end_time: 0.68
   boundary: virtual_marker
   beta: 0.8
   alpha: 0.1

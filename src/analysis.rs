@@ -36,7 +36,12 @@ pub fn fit_hydrostatic<const D: usize>(sim: &Simulation<D>, gravity: f64) -> Hyd
     let surface = f.pos.iter().map(|x| x[z]).fold(f64::NEG_INFINITY, f64::max) + 0.5 * sim.par.d0;
     let bottom = f.pos.iter().map(|x| x[z]).fold(f64::INFINITY, f64::min) - 0.5 * sim.par.d0;
     let scale = sim.par.rho0 * gravity * (surface - bottom);
-    let rms = (idx.iter().map(|&i| (f.p[i] - a - b * f.pos[i][z]).powi(2)).sum::<f64>() / n).sqrt();
+    let rms = (idx
+        .iter()
+        .map(|&i| (f.p[i] - a - b * f.pos[i][z]).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
     HydroFit {
         slope_ratio: -b / (sim.par.rho0 * gravity),
         zero_level: -a / b,
@@ -48,7 +53,13 @@ pub fn fit_hydrostatic<const D: usize>(sim: &Simulation<D>, gravity: f64) -> Hyd
 
 /// The furthest fluid particle along +x (the surge front), plus d₀/2.
 pub fn front_x<const D: usize>(sim: &Simulation<D>) -> f64 {
-    sim.state.fluid.pos.iter().map(|x| x[0]).fold(f64::NEG_INFINITY, f64::max) + 0.5 * sim.par.d0
+    sim.state
+        .fluid
+        .pos
+        .iter()
+        .map(|x| x[0])
+        .fold(f64::NEG_INFINITY, f64::max)
+        + 0.5 * sim.par.d0
 }
 
 /// Mean height of the fluid particles.

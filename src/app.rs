@@ -8,7 +8,9 @@ use std::path::Path;
 
 /// Exit code of an error: 2 invalid input, 3 numerical blow-up, 4 output I/O, 1 otherwise.
 pub fn exit_code(e: &anyhow::Error) -> i32 {
-    if e.downcast_ref::<ConfigError>().is_some() || e.downcast_ref::<crate::scenario::SetupError>().is_some() {
+    if e.downcast_ref::<ConfigError>().is_some()
+        || e.downcast_ref::<crate::scenario::SetupError>().is_some()
+    {
         2
     } else if e.downcast_ref::<crate::isph::BlowUpError>().is_some() {
         3
@@ -17,6 +19,21 @@ pub fn exit_code(e: &anyhow::Error) -> i32 {
     } else {
         1
     }
+}
+
+/// The error and its causes on one line, `a: b: c`, leaving out a cause whose text the message
+/// already includes (`ConfigError::Read` and `IoError` print their OS error and also expose
+/// it as their source, which `{:#}` would print twice).
+pub fn one_line(e: &anyhow::Error) -> String {
+    let mut msg = e.to_string();
+    for cause in e.chain().skip(1) {
+        let c = cause.to_string();
+        if !msg.contains(&c) {
+            msg.push_str(": ");
+            msg.push_str(&c);
+        }
+    }
+    msg.replace('\n', " ")
 }
 
 /// A case file declares `dimension:` at top level; a pipeline file does not.
@@ -31,11 +48,18 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Re
     let hash = stages::fnv1a(format!("{case:?}{}", env!("CARGO_PKG_VERSION")).as_bytes());
     if !force && stages::recorded_hash(&dir) == Some(hash) {
         if !cli.quiet {
-            println!("simulate: {} is up to date (inputs unchanged), skipped", dir.display());
+            println!(
+                "simulate: {} is up to date (inputs unchanged), skipped",
+                dir.display()
+            );
         }
         return Ok(());
     }
-    stages::mark_started(&dir).with_context(|| format!("cannot prepare {}", dir.display()))?;
+    // An output folder that cannot be created is an output I/O error (exit code 4).
+    stages::mark_started(&dir).map_err(|source| crate::io::IoError::Write {
+        path: dir.clone(),
+        source,
+    })?;
     let opt = simulate::Options {
         progress: !cli.quiet,
         verbose: cli.verbose,
@@ -79,7 +103,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             let case = config::load_case(&pipeline.case, &overrides)?;
             for stage in &pipeline.stages {
                 match stage {
-                    config::model::StageName::Simulate => simulate_stage(&case, &cli.out, &cli, false)?,
+                    config::model::StageName::Simulate => {
+                        simulate_stage(&case, &cli.out, &cli, false)?
+                    }
                 }
             }
             Ok(())
@@ -102,7 +128,11 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             println!("{text}");
             Ok(())
         }
-        Command::Calibrate { file, alphas, steps } => {
+        Command::Calibrate {
+            file,
+            alphas,
+            steps,
+        } => {
             let case = config::load_case(file, &overrides)?;
             let text = match case.dimension {
                 2 => crate::calibrate::run::<2>(&case, alphas, *steps)?,

@@ -90,8 +90,18 @@ pub fn run(d0s: &[f64], duration: f64) -> anyhow::Result<String> {
     for &d0 in d0s {
         let set = config::parse_override(&format!("resolution.d0={d0}"))?;
         let case = config::load_case(Path::new("cases/dam_break_2d.yaml"), &[set])?;
-        samples.push(measure::<2>(&format!("dam_break_2d d0={d0}"), &case, duration)?);
-        eprintln!("{}", table(&samples[samples.len() - 1..]).lines().last().unwrap_or(""));
+        samples.push(measure::<2>(
+            &format!("dam_break_2d d0={d0}"),
+            &case,
+            duration,
+        )?);
+        eprintln!(
+            "{}",
+            table(&samples[samples.len() - 1..])
+                .lines()
+                .last()
+                .unwrap_or("")
+        );
     }
     let case = config::load_case(Path::new("cases/hydrostatic_3d.yaml"), &[])?;
     samples.push(measure::<3>("hydrostatic_3d", &case, duration)?);

@@ -53,16 +53,22 @@ pub fn trial<const D: usize>(case: &Case, alpha: f64, steps: u64) -> anyhow::Res
 /// 0.1 d₀; failing that, the least drift.
 pub fn recommend(trials: &[Trial]) -> Option<Trial> {
     let ok = trials.iter().filter(|t| !t.blew_up && t.drift.abs() <= 0.1);
-    ok.min_by(|a, b| a.noise.total_cmp(&b.noise)).copied().or_else(|| {
-        trials
-            .iter()
-            .filter(|t| !t.blew_up)
-            .min_by(|a, b| a.drift.abs().total_cmp(&b.drift.abs()))
-            .copied()
-    })
+    ok.min_by(|a, b| a.noise.total_cmp(&b.noise))
+        .copied()
+        .or_else(|| {
+            trials
+                .iter()
+                .filter(|t| !t.blew_up)
+                .min_by(|a, b| a.drift.abs().total_cmp(&b.drift.abs()))
+                .copied()
+        })
 }
 
-pub fn run<const D: usize>(case: &Case, alphas: &[f64], steps: Option<u64>) -> anyhow::Result<String> {
+pub fn run<const D: usize>(
+    case: &Case,
+    alphas: &[f64],
+    steps: Option<u64>,
+) -> anyhow::Result<String> {
     let probe = Simulation::<D>::new(case)?;
     let steps = steps.unwrap_or_else(|| (case.simulate.end_time / probe.state.dt).ceil() as u64);
     let mut out = format!(

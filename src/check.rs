@@ -21,8 +21,21 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     let mean_nb = nb.fluid.total_pairs() as f64 / nf.max(1) as f64;
     // Speed scale: initial velocity, or the free-fall speed over the fluid's height.
     let z = D - 1;
-    let (lo, hi) = sim.state.fluid.pos.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x[z]), b.max(x[z])));
-    let u0 = sim.state.fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let (lo, hi) = sim
+        .state
+        .fluid
+        .pos
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x[z]), b.max(x[z]))
+        });
+    let u0 = sim
+        .state
+        .fluid
+        .vel
+        .iter()
+        .map(|v| v.norm())
+        .fold(0.0, f64::max);
     let u_scale = u0.max((2.0 * case.fluid.gravity * (hi - lo).max(par.d0)).sqrt());
     let dt = crate::isph::initial_dt(par, u_scale);
     let steps = (case.simulate.end_time / dt).ceil();

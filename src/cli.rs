@@ -5,7 +5,11 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
 #[derive(Debug, Parser)]
-#[command(name = "washout", version, about = "Stabilised ISPH for tsunami forces on bridge girders")]
+#[command(
+    name = "washout",
+    version,
+    about = "Stabilised ISPH for tsunami forces on bridge girders"
+)]
 pub struct Cli {
     /// Output root folder; stages write to DIR/<case>/<stage>/.
     #[arg(long, global = true, value_name = "DIR", default_value = "outputs")]
@@ -41,7 +45,11 @@ pub enum Command {
     Calibrate {
         file: PathBuf,
         /// α values to try (comma-separated).
-        #[arg(long, value_delimiter = ',', default_value = "0,0.01,0.02,0.05,0.1,0.2,0.5")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "0,0.01,0.02,0.05,0.1,0.2,0.5"
+        )]
         alphas: Vec<f64>,
         /// Steps per run (default: the production number of steps of the case).
         #[arg(long)]

@@ -9,7 +9,7 @@ fn main() {
     match washout::app::run(cli) {
         Ok(()) => {}
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", washout::app::one_line(&e));
             std::process::exit(washout::app::exit_code(&e));
         }
     }

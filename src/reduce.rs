@@ -48,9 +48,13 @@ pub fn max(n: usize, f: impl Fn(usize) -> f64 + Sync) -> f64 {
             m
         })
         .collect();
-    parts
-        .into_iter()
-        .fold(0.0, |m, v| if v.is_nan() || m.is_nan() { f64::NAN } else { m.max(v) })
+    parts.into_iter().fold(0.0, |m, v| {
+        if v.is_nan() || m.is_nan() {
+            f64::NAN
+        } else {
+            m.max(v)
+        }
+    })
 }
 
 /// Σ of vector-valued f(i), component-wise, deterministic.
@@ -78,7 +82,9 @@ mod tests {
 
     #[test]
     fn sum_is_independent_of_thread_count() {
-        let data: Vec<f64> = (0..100_000).map(|i| ((i as f64) * 0.37).sin() * 1e3).collect();
+        let data: Vec<f64> = (0..100_000)
+            .map(|i| ((i as f64) * 0.37).sin() * 1e3)
+            .collect();
         let run = |threads| {
             rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)

@@ -2,6 +2,7 @@
 //! benchmarks share (step, forces on walls, gauges).
 
 use crate::config::model::{Case, Gauge, GaugeKind};
+use crate::geometry::Solids;
 use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport, WallForce};
 use crate::neighbors;
 use crate::scenario::{self, SetupError, SetupReport};
@@ -14,6 +15,8 @@ pub struct Simulation<const D: usize> {
     pub par: Params<D>,
     pub state: State<D>,
     pub setup: SetupReport,
+    /// The case's solids (for surface integrals).
+    pub solids: Solids<D>,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -28,7 +31,6 @@ impl<const D: usize> Simulation<D> {
         let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
         crate::boundary::update_velocities(&par, &nb, &mut walls, &fluid.vel);
         let (rho0, _) = isph::density_and_surface(&par, &nb, &walls);
-        fluid.rho_ref = rho0.iter().map(|r| r.min(par.rho_ref)).collect();
         fluid.rho = rho0;
         let state = State {
             fluid,
@@ -39,7 +41,12 @@ impl<const D: usize> Simulation<D> {
             f_max: par.accel.norm(),
             nu_t: vec![0.0; nf],
         };
-        Ok(Simulation { par, state, setup })
+        Ok(Simulation {
+            par,
+            state,
+            setup,
+            solids: Solids::from_config(&case.walls),
+        })
     }
 
     pub fn step(&mut self) -> Result<StepReport, BlowUpError> {
@@ -64,7 +71,54 @@ impl<const D: usize> Simulation<D> {
     pub fn wall_force(&self, select: impl Fn(usize) -> bool + Sync) -> WallForce<D> {
         let nb = self.neighborhood();
         let s = &self.state;
-        isph::wall_forces(&self.par, &nb, &self.pressures(), &s.fluid.vel, &s.walls, &s.nu_t, select)
+        isph::wall_forces(
+            &self.par,
+            &nb,
+            &self.pressures(),
+            &s.fluid.vel,
+            &s.walls,
+            &s.nu_t,
+            select,
+        )
+    }
+
+    /// Pressure force of the fluid on the flat faces of the solids selected by `select(solid)`,
+    /// by the surface integral of p_s = p_v − dρ₀ f·n̂ over the first layer of
+    /// wall particles, each standing for an area d₀^(D−1) of every face it lies d₀/2 behind (a
+    /// particle in a box's corner for both faces); the cross-check of DESIGN §2. Exact sampling
+    /// on axis-aligned faces only (staircase walls need the mesh's area weights, issue 4).
+    /// Virtual-marker walls only.
+    pub fn surface_force(&self, select: impl Fn(u16) -> bool) -> Vector<D> {
+        let w = &self.state.walls;
+        let d0 = self.par.d0;
+        let area = d0.powi(D as i32 - 1);
+        let mut f = Vector::<D>::zeros();
+        for k in (0..w.len()).filter(|&k| select(w.solid[k])) {
+            for axis in 0..D {
+                for sign in [-1.0, 1.0] {
+                    let mut e = Vector::<D>::zeros();
+                    e[axis] = sign;
+                    let on_face = |x: Vector<D>| {
+                        self.solids
+                            .distance(&x)
+                            .is_some_and(|(s, _, _)| s.abs() < 1e-9 * d0)
+                    };
+                    // The face point d₀/2 away, with fluid lattice d₀/2 beyond it.
+                    if on_face(w.pos[k] + e * (0.5 * d0))
+                        && self
+                            .solids
+                            .distance(&(w.pos[k] + e * d0))
+                            .is_some_and(|(s, _, _)| s > 0.0)
+                    {
+                        // p at the face: p_w + ρ₀ f_v·(x_face − x_w), which for the face the
+                        // marker mirrors across is p_w − jump/2 = p_v − dρ₀ f_v·n̂.
+                        let ps = w.p[k] + self.par.rho0 * 0.5 * d0 * w.f_marker[k].dot(&e);
+                        f -= e * (ps * area);
+                    }
+                }
+            }
+        }
+        f
     }
 
     /// Values of a gauge: pressure [Pa], velocity components [m/s], or water level [m].
@@ -90,7 +144,9 @@ impl<const D: usize> Simulation<D> {
             GaugeKind::Pressure | GaugeKind::Velocity => {
                 let (mut s, mut p, mut u) = (0.0, 0.0, Vector::<D>::zeros());
                 for i in 0..f.len() {
-                    let w = par.kernel.w(par.periodic.displacement(&at, &f.pos[i]).norm());
+                    let w = par
+                        .kernel
+                        .w(par.periodic.displacement(&at, &f.pos[i]).norm());
                     s += w;
                     p += w * f.p[i];
                     u += f.vel[i] * w;

@@ -24,7 +24,10 @@ pub(super) fn update_velocities<const D: usize>(
             let (vv, wet) = shepard_fluid(par, nb, &walls.pos[w], w, fluid_vel);
             let uw = walls.wall_vel[w];
             match vv {
-                Some(vv) => (uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta), !wet),
+                Some(vv) => (
+                    uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta),
+                    !wet,
+                ),
                 None => (uw, true),
             }
         })

@@ -7,9 +7,10 @@
 //! - the pressure of the Neumann condition (eqs. 15–16). With n̂ pointing into the fluid and
 //!   the wall particle a distance 2d behind its marker, ∂p/∂n̂ = ρ₀ f·n̂ reads
 //!   p_w = p_v − 2dρ₀ f_v·n̂ (DESIGN §2: under a floor f·n̂ = −g, so p_w = p_v + 2dρ₀g).
-//!   We take f_v = (u*_v − u_wall)/Δt, the marker's predictor acceleration (ν∇²u + g) plus the
-//!   normal velocity still to be removed; it equals the paper's f_v when u_n = 0 at the wall
-//!   (eq. 13), and keeps eq. 13 enforced after an impact.
+//!   We take f_v·n̂ = (u*_v − uⁿ_v)·n̂/Δt (the marker's ν∇²u + g, the paper's f) plus
+//!   min(0, (uⁿ_v − u_wall)·n̂ + ε)/Δt: the normal velocity of water still moving into the wall
+//!   (beyond a small dead band ε), which is zero when eq. 13 holds and keeps it enforced after
+//!   an impact; water moving away from the wall is not sucked back (the wall is not a bond).
 //!
 //! p_v is interpolated over fluid *and* wet wall neighbours, the wall pressures being unknowns
 //! of the same solve: a Shepard sum over fluid alone is biased towards the interior and lowers
@@ -43,7 +44,11 @@ pub(super) fn update_velocities<const D: usize>(
             let (vv, wet) = shepard_fluid(par, nb, &walls.marker[w], w, fluid_vel);
             let uw = walls.wall_vel[w];
             match vv {
-                Some(vv) => (uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta), vv, !wet),
+                Some(vv) => (
+                    uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta),
+                    vv,
+                    !wet,
+                ),
                 None => (uw, uw, true),
             }
         })
@@ -55,31 +60,54 @@ pub(super) fn update_velocities<const D: usize>(
     }
 }
 
+/// f_v of every marker (DESIGN §2): ν∇²u + g interpolated at the marker, plus the normal
+/// velocity of water still moving into the wall beyond a dead band, over Δt (see the module
+/// documentation).
+pub fn marker_accel<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    u_n: &[Vector<D>],
+    u_star: &[Vector<D>],
+    dt: f64,
+) -> Vec<Vector<D>> {
+    (0..walls.len())
+        .into_par_iter()
+        .map(|w| {
+            let xv = walls.marker[w];
+            let uw = walls.wall_vel[w];
+            let n = walls.normal[w];
+            let us = shepard_fluid(par, nb, &xv, w, u_star).0.unwrap_or(uw);
+            let un = shepard_fluid(par, nb, &xv, w, u_n).0.unwrap_or(uw);
+            let approach = ((un - uw).dot(&n) + APPROACH_DEADBAND * par.kernel.h / dt).min(0.0);
+            (us - un) / dt + n * (approach / dt)
+        })
+        .collect()
+}
+
 pub(super) fn pressure_rows<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
     walls: &WallSet<D>,
-    u_star: &[Vector<D>],
-    dt: f64,
 ) -> Vec<Row> {
     let nf = nb.n_fluid;
     (0..walls.len())
         .into_par_iter()
         .map(|w| {
             let me = (nf + w) as u32;
+            let jump = -2.0 * walls.dist[w] * par.rho0 * walls.f_marker[w].dot(&walls.normal[w]);
             if walls.dry[w] {
-                return (vec![(me, 1.0)], 0.0);
+                // Above the water line p_v is atmospheric: only the Neumann jump remains, which
+                // is zero on a side wall and holds a thin film or a falling jet off a floor.
+                return (vec![(me, 1.0)], jump);
             }
-            let xv = walls.marker[w];
-            let mut entries = mls_weights(par, nb, walls, &xv, w);
+            let mut entries = mls_weights(par, nb, walls, &walls.marker[w], w);
             // Row: p_w − Σ_j w_vj p_j = −2dρ₀ f_v·n̂ (eqs. 6, 16).
             for e in entries.iter_mut() {
                 e.1 = -e.1;
             }
             entries.push((me, 1.0));
-            let us = shepard_fluid(par, nb, &xv, w, u_star).0.unwrap_or(walls.wall_vel[w]);
-            let f_n = (us - walls.wall_vel[w]).dot(&walls.normal[w]) / dt;
-            (entries, -2.0 * walls.dist[w] * par.rho0 * f_n)
+            (entries, jump)
         })
         .collect()
 }
@@ -129,8 +157,14 @@ fn mls_weights<const D: usize>(
         .collect()
 }
 
+/// Normal speeds towards the wall below this fraction of h/Δt are left to the divergence-free
+/// flow: without the dead band the one-sided impact term rectifies velocity noise into a steady
+/// push off every wall (measured in the periodic channel); an impact (metres per second against
+/// h/Δt of tens) is far above it.
+const APPROACH_DEADBAND: f64 = 0.01;
+
 /// Smallest det(C/h²) for which the first-order correction is used (a full support gives
-/// about 0.3 in 2D; a marker with neighbours on a line only gives ~0).
+/// about 0.076 in 2D with Wendland C2 at h = 1.5 d₀; neighbours on a line only give ~0).
 const MLS_MIN_DET: f64 = 1e-3;
 
 #[cfg(test)]

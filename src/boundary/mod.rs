@@ -6,7 +6,7 @@
 mod dummy;
 mod marker;
 
-pub use marker::mirror_velocity;
+pub use marker::{marker_accel, mirror_velocity};
 
 use crate::config::model::BoundaryKind;
 use crate::isph::{Neighborhood, Params};
@@ -64,16 +64,14 @@ pub fn update_velocities<const D: usize>(
     }
 }
 
-/// The PPE rows of the wall pressures, given the predicted velocity u* (eq. 16 or Adami).
+/// The PPE rows of the wall pressures (eq. 16 with the markers' f_v, or Adami).
 pub fn pressure_rows<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
     walls: &WallSet<D>,
-    u_star: &[Vector<D>],
-    dt: f64,
 ) -> Vec<Row> {
     match par.boundary {
-        BoundaryKind::VirtualMarker => marker::pressure_rows(par, nb, walls, u_star, dt),
+        BoundaryKind::VirtualMarker => marker::pressure_rows(par, nb, walls),
         BoundaryKind::Dummy => dummy::pressure_rows(par, nb, walls),
     }
 }

@@ -160,7 +160,8 @@ pub struct TimeStep {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BlowUp {
-    /// Largest allowed |ρ*/ρ_ref − 1| before the run stops.
+    /// Largest allowed compression ρ*/ρ_ref − 1 before the run stops (default 0.5: an impact
+    /// compresses single particles by ~20 % for a step at coarse resolution and recovers).
     pub max_density_error: f64,
     /// Largest allowed particle speed [m/s].
     pub max_speed: f64,

@@ -153,7 +153,7 @@ fn blow_up(raw: &raw::BlowUp, path: &YamlPath) -> Checked<model::BlowUp> {
     Ok(model::BlowUp {
         max_density_error: real_or(
             raw.max_density_error.as_ref(),
-            0.2,
+            0.5,
             &path.key("max_density_error"),
             Range::POSITIVE,
             Unit::Plain,

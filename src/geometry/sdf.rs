@@ -41,7 +41,13 @@ fn box_distance<const D: usize>(x: &Vector<D>, lo: &Vector<D>, hi: &Vector<D>) -
         let (k, &m) = q
             .iter()
             .enumerate()
-            .fold((0, &f64::NEG_INFINITY), |best, (k, v)| if *v > *best.1 { (k, v) } else { best });
+            .fold((0, &f64::NEG_INFINITY), |best, (k, v)| {
+                if *v > *best.1 {
+                    (k, v)
+                } else {
+                    best
+                }
+            });
         let mut g = Vector::<D>::zeros();
         g[k] = sign[k];
         (m, g)
@@ -59,7 +65,10 @@ impl<const D: usize> Shape<D> {
                 }
                 Shape::Tank { lo: v(min), hi }
             }
-            Solid::Box { min, max } => Shape::Box { lo: v(min), hi: v(max) },
+            Solid::Box { min, max } => Shape::Box {
+                lo: v(min),
+                hi: v(max),
+            },
             Solid::Plane { point, normal } => Shape::Plane {
                 point: v(point),
                 normal: v(normal).normalize(),

@@ -3,6 +3,7 @@
 //! symmetric, difference or kernel-corrected difference form.
 
 use super::{GradientForm, Neighborhood, Params};
+use crate::particles::WallSet;
 use crate::{Matrix, Vector};
 use rayon::prelude::*;
 
@@ -11,8 +12,9 @@ pub fn pressure_accel<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
     p: &[f64],
-    dry: &[bool],
+    walls: &WallSet<D>,
 ) -> Vec<Vector<D>> {
+    let hold = 0.5 * par.accel.norm();
     (0..nb.n_fluid)
         .into_par_iter()
         .map(|i| {
@@ -21,7 +23,7 @@ pub fn pressure_accel<const D: usize>(
             let mut m = Matrix::<D>::zeros();
             for &j in nb.fluid.of(i) {
                 let j = j as usize;
-                if j == i || (nb.is_wall(j) && dry[j - nb.n_fluid]) {
+                if j == i || (nb.is_wall(j) && !walls.bears(j - nb.n_fluid, hold)) {
                     continue;
                 }
                 let rij = par.periodic.displacement(&xi, &nb.all_pos[j]);
@@ -46,6 +48,6 @@ pub fn pressure_accel<const D: usize>(
 
 /// L = M⁻¹ for the moment matrix M = Σ_j V x_ji ⊗ ∇W_ij (M = I on a full lattice); the identity
 /// where M is too ill-conditioned to invert (a particle with very few neighbours).
-pub(super) fn correction<const D: usize>(m: &Matrix<D>) -> Matrix<D> {
+fn correction<const D: usize>(m: &Matrix<D>) -> Matrix<D> {
     crate::linalg::small::inverse(m, 0.1).unwrap_or_else(Matrix::<D>::identity)
 }

@@ -9,6 +9,19 @@ use crate::config::model::FreeSurfaceRule;
 use crate::particles::WallSet;
 use rayon::prelude::*;
 
+/// Below this ρ*/ρ_ref a particle is treated as free surface whatever ∇·r says: wall particles
+/// inflate ∇·r, so without it sparse water next to a wall (a draining corner, a thin film) is
+/// taken for interior fluid and gets a pressure from a truncated, ill-posed row. A flat free
+/// surface row has ρ*/ρ_ref ≈ 0.75, the row below ≈ 0.98. Conversely a compressed particle
+/// (e.g. the tip of a surge piling against a wall) is never a free-surface one: its compression
+/// must be removed by the solve, which p = 0 would forbid.
+pub const SPARSE_DENSITY: f64 = 0.85;
+
+/// Above this ρ*/ρ_ref a particle is interior whatever ∇·r says (see SPARSE_DENSITY); the margin
+/// over 1 keeps surface particles touching a wall at the water line, which the wall particles
+/// make a few per cent denser than ρ_ref, on the surface.
+pub const COMPRESSED_DENSITY: f64 = 1.1;
+
 /// (ρ*, free-surface flags) of the fluid particles.
 pub fn density_and_surface<const D: usize>(
     par: &Params<D>,
@@ -32,10 +45,22 @@ pub fn density_and_surface<const D: usize>(
             let rho = par.mass * w;
             let div_r = par.volume * div;
             let surface = match par.free_surface.rule {
-                FreeSurfaceRule::Divergence => div_r < par.free_surface.threshold,
+                FreeSurfaceRule::Divergence => {
+                    let ratio = rho / par.rho_ref;
+                    (div_r < par.free_surface.threshold && ratio < COMPRESSED_DENSITY)
+                        || ratio < SPARSE_DENSITY
+                }
                 FreeSurfaceRule::Density => rho / par.rho_ref < par.free_surface.threshold,
             };
             (rho, surface)
         })
         .unzip()
+}
+
+/// The density error the density term of eq. 4 relaxes: compression beyond ρ_ref only,
+/// max(ρ*/ρ_ref − 1, 0). A summation density below ρ_ref is, at these resolutions, mostly the
+/// truncation of the kernel near a free surface, a thin jet or a dry wall — not an expansion of
+/// the water — and relaxing it pulls surface particles together (ARCHITECTURE.md).
+pub fn compression<const D: usize>(par: &Params<D>, rho: f64) -> f64 {
+    (rho / par.rho_ref - 1.0).max(0.0)
 }

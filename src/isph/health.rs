@@ -18,7 +18,7 @@ fn first_bad<const D: usize>(v: &[Vector<D>]) -> Option<usize> {
     v.iter().position(|x| !x.iter().all(|c| c.is_finite()))
 }
 
-/// Check the state after a step; `density_error` is the largest |ρ*/ρ_ref,i − 1|.
+/// Check the state after a step; `density_error` is the largest compression ρ*/ρ_ref − 1.
 pub fn check<const D: usize>(
     par: &Params<D>,
     st: &State<D>,
@@ -36,10 +36,18 @@ pub fn check<const D: usize>(
     let nan_cause = "the pressure solve diverged or Δt is beyond the stability limit; \
                      lower simulate.time_step.cfl (or the fixed Δt) and check simulate.solver";
     if let Some(i) = first_bad(&f.vel).or_else(|| first_bad(&f.pos)) {
-        return Err(fail("velocity/position", format!("not finite for particle {}", f.id[i]), nan_cause));
+        return Err(fail(
+            "velocity/position",
+            format!("not finite for particle {}", f.id[i]),
+            nan_cause,
+        ));
     }
     if let Some(i) = f.p.iter().position(|p| !p.is_finite()) {
-        return Err(fail("pressure", format!("not finite for particle {}", f.id[i]), nan_cause));
+        return Err(fail(
+            "pressure",
+            format!("not finite for particle {}", f.id[i]),
+            nan_cause,
+        ));
     }
     for (i, x) in f.pos.iter().enumerate() {
         if (0..D).any(|k| x[k] < par.domain_lo[k] || x[k] > par.domain_hi[k]) {
@@ -61,7 +69,7 @@ pub fn check<const D: usize>(
         return Err(fail(
             "density error",
             format!(
-                "max |ρ*/ρ_ref − 1| = {density_error:.3e} exceeds simulate.blow_up.max_density_error = {}",
+                "max compression ρ*/ρ_ref − 1 = {density_error:.3e} exceeds simulate.blow_up.max_density_error = {}",
                 par.blow_up.max_density_error
             ),
             "compression the pressure solve does not remove: α too small, the solver \

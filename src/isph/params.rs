@@ -125,8 +125,10 @@ impl<const D: usize> Params<D> {
             domain_lo: lo,
             domain_hi: hi,
             pin_pressure: !case.domain.periodic.is_empty()
-                && case.walls.iter().all(|w| !matches!(w, crate::config::model::Solid::Tank { open_top: true, .. })),
-            gradient: match std::env::var("WG").as_deref() { Ok("sym") => GradientForm::Symmetric, Ok("diff") => GradientForm::Difference, _ => GradientForm::Corrected },
+                && case.walls.iter().all(|w| {
+                    !matches!(w, crate::config::model::Solid::Tank { open_top: true, .. })
+                }),
+            gradient: GradientForm::Corrected,
         }
     }
 

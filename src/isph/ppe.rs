@@ -1,7 +1,6 @@
 //! Step 3 (paper eq. 4): the pressure Poisson equation
-//!   ⟨∇²p⟩_i = ρ₀/Δt ⟨∇·u*⟩_i + α ρ₀ (ρ_ref,i − ρ*_i)/(ρ_ref,i Δt²),
-//! with each particle's reference density ρ_ref,i (its initial summation density where the
-//! kernel is truncated, DESIGN §2),
+//!   ⟨∇²p⟩_i = ρ₀/Δt ⟨∇·u*⟩_i − α ρ₀ max(ρ*_i/ρ_ref − 1, 0)/Δt²,
+//! the density term relaxing compression (see `density::compression`),
 //! with the Morris/Shao–Lo Laplacian Σ_j 2V (p_i − p_j) F_ij, the divergence
 //! ⟨∇·u*⟩_i = Σ_j V (u*_j − u*_i)·∇W_ij, p = 0 on free-surface particles, and the wall
 //! pressures as unknowns with their boundary rows (implicit Neumann condition, eq. 16).
@@ -24,8 +23,7 @@ pub fn assemble<const D: usize>(
     u_star: &[Vector<D>],
     walls: &WallSet<D>,
     rho: &[f64],
-    rho_ref: &[f64],
-    grad_p: &[Vector<D>],
+    grad_est: &[Vector<D>],
     surface: &[bool],
     alpha: f64,
     dt: f64,
@@ -39,17 +37,21 @@ pub fn assemble<const D: usize>(
     let mut rows: Vec<Row> = (0..nf)
         .into_par_iter()
         .map(|i| {
-            if surface[i] || Some(i) == pinned {
+            if Some(i) == pinned {
                 return (vec![(i as u32, 1.0)], 0.0);
+            }
+            if surface[i] {
+                return (
+                    vec![(i as u32, 1.0)],
+                    surface_pressure(par, nb, walls, grad_est, i),
+                );
             }
             let xi = nb.all_pos[i];
             let mut entries = Vec::with_capacity(nb.fluid.of(i).len());
             let mut diag = 0.0;
             let mut div = 0.0;
             let mut first_moment = Vector::<D>::zeros();
-            let mut zeroth = Vector::<D>::zeros();
-            let mut moment = crate::Matrix::<D>::zeros();
-            let mut dgrad = crate::Matrix::<D>::zeros();
+
             for &j in nb.fluid.of(i) {
                 let ju = j as usize;
                 if ju == i || (nb.is_wall(ju) && walls.dry[ju - nf]) {
@@ -70,31 +72,50 @@ pub fn assemble<const D: usize>(
                 } else {
                     u_star[ju]
                 };
-                let gw = par.kernel.grad(&rij, r);
-                div += (uj - u_star[i]).dot(&gw);
-                zeroth += gw;
-                moment -= rij * gw.transpose();
-                dgrad += (uj - u_star[i]) * gw.transpose();
+                div += (uj - u_star[i]).dot(&par.kernel.grad(&rij, r));
             }
             entries.push((i as u32, diag));
-            let div = if std::env::var("WD").is_ok() {
-                let l = super::corrector::correction(&(moment * par.volume));
-                (dgrad * l.transpose()).trace() * par.volume
-            } else {
-                par.volume * div
-            };
+            let div = par.volume * div;
             // First-order consistency: where the support is truncated (free surface, dry walls)
             // Σ_j 2V (p_i − p_j) F_ij = ∇²p − ∇p·Σ_j 2V x_ji F_ij + O(h); the first-moment term
-            // is removed with the lagged gradient ∇pⁿ (Schwaiger 2008's correction, explicit),
-            // so that a linear pressure field solves the discrete equation exactly.
-            let consistency = par.rho0 * grad_p[i].dot(&first_moment);
-            let truncated = (zeroth * par.volume * par.kernel.h).norm();
-            let thr: f64 = std::env::var("WT").ok().and_then(|v| v.parse().ok()).unwrap_or(1e9);
-            let alpha_i = if truncated > thr { 0.0 } else { alpha };
-            let source = -consistency + par.rho0 / dt * div + alpha_i * par.rho0 * (1.0 - rho[i] / rho_ref[i]) / (dt * dt);
+            // is removed with an explicit estimate of ∇p/ρ₀ (Schwaiger 2008's correction), so
+            // that a linear pressure field solves the discrete equation exactly.
+            let consistency = par.rho0 * grad_est[i].dot(&first_moment);
+            let relaxation =
+                -alpha * par.rho0 * super::density::compression(par, rho[i]) / (dt * dt);
+            let source = par.rho0 / dt * div + relaxation - consistency;
             (entries, -source)
         })
         .collect();
-    rows.extend(boundary::pressure_rows(par, nb, walls, u_star, dt));
+    rows.extend(boundary::pressure_rows(par, nb, walls));
     Ppe { rows }
+}
+
+/// Dirichlet value of a free-surface particle. The water's surface lies about d₀/2 beyond the
+/// outermost particles, so p = 0 there would put the zero of pressure d₀/2 too deep (a 1.25 %
+/// low bottom force at H/d₀ = 40). Instead p_i = ρ₀ max(0, −f·n̂) d₀/2, with n̂ the outward
+/// normal −Σ V∇W/|Σ V∇W| and f the estimate of ∇p/ρ₀ of the consistency term: exact at rest.
+fn surface_pressure<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    grad_est: &[Vector<D>],
+    i: usize,
+) -> f64 {
+    let xi = nb.all_pos[i];
+    let mut g = Vector::<D>::zeros();
+    for &j in nb.fluid.of(i) {
+        let ju = j as usize;
+        if ju == i || (nb.is_wall(ju) && walls.dry[ju - nb.n_fluid]) {
+            continue;
+        }
+        let rij = par.periodic.displacement(&xi, &nb.all_pos[ju]);
+        g += par.kernel.grad(&rij, rij.norm());
+    }
+    let norm = g.norm();
+    if norm == 0.0 {
+        return 0.0;
+    }
+    let n_out = -g / norm;
+    par.rho0 * (-grad_est[i].dot(&n_out)).max(0.0) * 0.5 * par.d0
 }

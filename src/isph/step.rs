@@ -4,8 +4,8 @@
 //!    r^{n+1} = rⁿ + Δt (uⁿ + u^{n+1})/2;  5. optional shifting;  then the next Δt.
 
 use super::{
-    corrector, density, health, ppe, predictor, shifting, sps, timestep, BlowUpError,
-    Neighborhood, Params, State,
+    corrector, density, health, ppe, predictor, shifting, sps, timestep, BlowUpError, Neighborhood,
+    Params, State,
 };
 use crate::boundary;
 use crate::config::model::Turbulence;
@@ -39,7 +39,7 @@ pub struct StepReport {
     pub iterations: usize,
     pub residual: f64,
     pub converged: bool,
-    /// Largest density error |ρ*/ρ_ref,i − 1| over the interior (non-surface) fluid particles.
+    /// Largest compression max(ρ*/ρ_ref − 1, 0) over the fluid particles.
     pub density_error: f64,
     pub u_max: f64,
     /// The Δt limit of the next step (checked against a fixed Δt).
@@ -74,29 +74,31 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
     boundary::update_velocities(par, &nb, &mut st.walls, &u_star);
     let (rho, surface) = density::density_and_surface(par, &nb, &st.walls);
     let alpha = par.alpha(dt);
+    st.walls.f_marker = boundary::marker_accel(par, &nb, &st.walls, &st.fluid.vel, &u_star, dt);
 
     // 3. PPE.
-    let grad_est: Vec<Vector<D>> = match std::env::var("WC").as_deref() {
-        Ok("f") => (0..nf).map(|i| (u_star[i] - st.fluid.vel[i]) / dt).collect(),
-        Ok("none") => vec![Vector::<D>::zeros(); nf],
-        _ => st.fluid.grad_p.clone(),
-    };
+    // The pressure gradient the consistency term of the Laplacian needs, estimated by the
+    // explicit force ρ₀ f = ρ₀ (u* − uⁿ)/Δt: exact at rest, and free of the feedback of a lagged
+    // ∇pⁿ, which was measured to destabilise the free surface (ARCHITECTURE.md).
+    let f_est: Vec<Vector<D>> = (0..nf)
+        .map(|i| (u_star[i] - st.fluid.vel[i]) / dt)
+        .collect();
     let system = ppe::assemble(
-        par,
-        &nb,
-        &u_star,
-        &st.walls,
-        &rho,
-        &st.fluid.rho_ref,
-        &grad_est,
-        &surface,
-        alpha,
-        dt,
+        par, &nb, &u_star, &st.walls, &rho, &f_est, &surface, alpha, dt,
     );
     let rhs: Vec<f64> = system.rows.iter().map(|r| r.1).collect();
-    let a = CsrMatrix::from_rows(nf + st.walls.len(), system.rows.into_iter().map(|r| r.0).collect());
+    let a = CsrMatrix::from_rows(
+        nf + st.walls.len(),
+        system.rows.into_iter().map(|r| r.0).collect(),
+    );
     times.assembly += elapsed(&mut clock);
-    let mut p: Vec<f64> = st.fluid.p.iter().chain(st.walls.p.iter()).copied().collect();
+    let mut p: Vec<f64> = st
+        .fluid
+        .p
+        .iter()
+        .chain(st.walls.p.iter())
+        .copied()
+        .collect();
     let solve = bicgstab(
         &a,
         &rhs,
@@ -109,11 +111,14 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
     times.solve += elapsed(&mut clock);
 
     // 4. Corrector and positions.
-    let grad = corrector::pressure_accel(par, &nb, &p, &st.walls.dry);
-    let u_new: Vec<Vector<D>> = (0..nf).into_par_iter().map(|i| u_star[i] - grad[i] * dt).collect();
+    let grad = corrector::pressure_accel(par, &nb, &p, &st.walls);
+    let u_new: Vec<Vector<D>> = (0..nf)
+        .into_par_iter()
+        .map(|i| u_star[i] - grad[i] * dt)
+        .collect();
     let mut pos_new: Vec<Vector<D>> = (0..nf)
         .into_par_iter()
-        .map(|i| if std::env::var("WP").is_ok() { st.fluid.pos[i] + u_new[i] * dt } else { st.fluid.pos[i] + (st.fluid.vel[i] + u_new[i]) * (0.5 * dt) })
+        .map(|i| st.fluid.pos[i] + (st.fluid.vel[i] + u_new[i]) * (0.5 * dt))
         .collect();
 
     // 5. Shifting.
@@ -127,20 +132,14 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
         *x = par.periodic.wrap(x);
     }
 
-    let density_error = crate::reduce::max(nf, |i| {
-        if surface[i] {
-            0.0
-        } else {
-            (rho[i] / st.fluid.rho_ref[i] - 1.0).abs()
-        }
-    });
+    let density_error = crate::reduce::max(nf, |i| density::compression(par, rho[i]));
     st.fluid.pos = pos_new;
     st.fluid.vel = u_new;
     st.walls.p = p.split_off(nf);
     st.fluid.p = p;
     st.fluid.rho = rho;
     st.fluid.free_surface = surface;
-    st.fluid.grad_p = grad;
+
     st.time += dt;
     st.step += 1;
     st.f_max = f_max;
@@ -157,8 +156,12 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
             step: st.step,
             time: st.time,
             quantity: "pressure solve".into(),
-            detail: format!("residual is {} after {} iterations", solve.residual, solve.iterations),
-            cause: "NaN or inf in the PPE: an unstable Δt or a degenerate particle configuration".into(),
+            detail: format!(
+                "residual is {} after {} iterations",
+                solve.residual, solve.iterations
+            ),
+            cause: "NaN or inf in the PPE: an unstable Δt or a degenerate particle configuration"
+                .into(),
         });
     }
     Ok(StepReport {

@@ -18,7 +18,7 @@ pub fn determinant<const D: usize>(m: &Matrix<D>) -> f64 {
 /// m⁻¹, or None when |det m| < min_det.
 pub fn inverse<const D: usize>(m: &Matrix<D>, min_det: f64) -> Option<Matrix<D>> {
     let det = determinant(m);
-    if !(det.abs() >= min_det) {
+    if det.is_nan() || det.abs() < min_det {
         return None;
     }
     let mut inv = Matrix::<D>::zeros();

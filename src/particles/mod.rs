@@ -14,12 +14,7 @@ pub struct FluidSet<const D: usize> {
     pub vel: Vec<Vector<D>>,
     pub p: Vec<f64>,
     pub rho: Vec<f64>,
-    /// Reference density of the density term of eq. 4: the initial summation density where
-    /// kernel truncation (free surface, staircase walls) makes ρ_ref unreachable (DESIGN §2).
-    pub rho_ref: Vec<f64>,
     pub free_surface: Vec<bool>,
-    /// ∇p/ρ₀ of the last corrector (the lagged gradient of the consistent Laplacian).
-    pub grad_p: Vec<Vector<D>>,
 }
 
 impl<const D: usize> FluidSet<D> {
@@ -37,9 +32,7 @@ impl<const D: usize> FluidSet<D> {
         self.vel.push(vel);
         self.p.push(0.0);
         self.rho.push(rho);
-        self.rho_ref.push(rho);
         self.free_surface.push(false);
-        self.grad_p.push(Vector::<D>::zeros());
     }
 
     /// Reorder every field by `perm` (new index k takes old index perm[k]).
@@ -52,9 +45,7 @@ impl<const D: usize> FluidSet<D> {
         apply(&mut self.vel, perm);
         apply(&mut self.p, perm);
         apply(&mut self.rho, perm);
-        apply(&mut self.rho_ref, perm);
         apply(&mut self.free_surface, perm);
-        apply(&mut self.grad_p, perm);
     }
 
     /// The output fields of a frame (DESIGN §6).
@@ -95,6 +86,9 @@ pub struct WallSet<const D: usize> {
     pub dry: Vec<bool>,
     /// Index of the solid (in the case's `walls` list) the particle belongs to.
     pub solid: Vec<u16>,
+    /// f_v at the marker of the last step (ν∇²u + g and the impact term, DESIGN §2): the
+    /// Neumann jump is p_w − p_v = −2dρ₀ f_v·n̂ (eq. 16).
+    pub f_marker: Vec<Vector<D>>,
 }
 
 impl<const D: usize> WallSet<D> {
@@ -108,6 +102,7 @@ impl<const D: usize> WallSet<D> {
 
     pub fn push(&mut self, pos: Vector<D>, normal: Vector<D>, dist: f64, solid: u16) {
         self.solid.push(solid);
+        self.f_marker.push(Vector::<D>::zeros());
         self.pos.push(pos);
         self.normal.push(normal);
         self.dist.push(dist);
@@ -119,6 +114,15 @@ impl<const D: usize> WallSet<D> {
         self.dry.push(true);
     }
 
+    /// Whether wall w takes part in the pressure gradient of the fluid: a wet wall always; a dry
+    /// one (air above the water line) only while the water presses on it at least half as hard
+    /// as gravity on a floor (f_v·n̂ < −hold, hold = |g|/2), e.g. a floor under a thin film or
+    /// a falling jet. Counting dry side walls, whose f_v·n̂ is zero up to noise, was measured to
+    /// destabilise the water line of a still tank.
+    pub fn bears(&self, w: usize, hold: f64) -> bool {
+        !self.dry[w] || self.f_marker[w].dot(&self.normal[w]) < -hold
+    }
+
     pub fn point_cloud(&self) -> PointCloud {
         PointCloud {
             points: self.pos.iter().map(to_xyz).collect(),
@@ -127,7 +131,10 @@ impl<const D: usize> WallSet<D> {
                 Field::scalar("distance", &self.dist),
                 Field::scalar("pressure", &self.p),
                 Field::vector("velocity", &self.vel_visc),
-                Field::ids("solid", &self.solid.iter().map(|&s| s as u32).collect::<Vec<_>>()),
+                Field::ids(
+                    "solid",
+                    &self.solid.iter().map(|&s| s as u32).collect::<Vec<_>>(),
+                ),
             ],
         }
     }

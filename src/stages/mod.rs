@@ -45,12 +45,21 @@ pub fn mark_started(dir: &Path) -> std::io::Result<()> {
 }
 
 /// Record a complete run with its input hash.
-pub fn mark_complete(dir: &Path, hash: u64, extra: serde_json::Value) -> Result<(), crate::io::IoError> {
+pub fn mark_complete(
+    dir: &Path,
+    hash: u64,
+    extra: serde_json::Value,
+) -> Result<(), crate::io::IoError> {
     let v = serde_json::json!({
         "complete": true,
         "input_hash": format!("{hash:016x}"),
         "code_version": env!("CARGO_PKG_VERSION"),
         "run": extra,
     });
-    crate::io::write_atomic(&dir.join(MARKER), serde_json::to_string_pretty(&v).unwrap_or_default().as_bytes())
+    crate::io::write_atomic(
+        &dir.join(MARKER),
+        serde_json::to_string_pretty(&v)
+            .unwrap_or_default()
+            .as_bytes(),
+    )
 }

@@ -32,7 +32,11 @@ fn gauge_columns(case: &Case) -> Vec<String> {
     for g in &case.output.gauges {
         match g.kind {
             GaugeKind::Velocity => {
-                let axes: &[&str] = if case.dimension == 2 { &["x", "z"] } else { &["x", "y", "z"] };
+                let axes: &[&str] = if case.dimension == 2 {
+                    &["x", "z"]
+                } else {
+                    &["x", "y", "z"]
+                };
                 cols.extend(axes.iter().map(|a| format!("{}_u{a}", g.name)));
             }
             _ => cols.push(g.name.clone()),
@@ -42,7 +46,11 @@ fn gauge_columns(case: &Case) -> Vec<String> {
 }
 
 fn force_columns<const D: usize>() -> Vec<String> {
-    let axes: &[&str] = if D == 2 { &["x", "z"] } else { &["x", "y", "z"] };
+    let axes: &[&str] = if D == 2 {
+        &["x", "z"]
+    } else {
+        &["x", "y", "z"]
+    };
     let mut c = vec!["t".to_string()];
     for part in ["pressure", "viscous"] {
         c.extend(axes.iter().map(|a| format!("walls_f{a}_{part}")));
@@ -54,14 +62,26 @@ fn force_columns<const D: usize>() -> Vec<String> {
 pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Result<Summary> {
     let start = Instant::now();
     let mut sim = Simulation::<D>::new(case)?;
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create output folder {}", dir.display()))?;
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create output folder {}", dir.display()))?;
     io::write_vtu(&dir.join("walls.vtu"), &sim.state.walls.point_cloud())?;
     io::write_vtu(&dir.join("markers.vtu"), &sim.state.walls.marker_cloud())?;
     let mut pvd = PvdCollection::default();
     let mut solver = CsvTable::new(&[
-            "t", "dt", "alpha", "iterations", "residual", "converged", "density_error", "u_max",
-            "dt_limit", "wall_neighbors", "wall_assembly", "wall_solve", "wall_rest",
-        ]);
+        "t",
+        "dt",
+        "alpha",
+        "iterations",
+        "residual",
+        "converged",
+        "density_error",
+        "u_max",
+        "dt_limit",
+        "wall_neighbors",
+        "wall_assembly",
+        "wall_solve",
+        "wall_rest",
+    ]);
     let mut gauges = CsvTable::new(&gauge_columns(case));
     let mut forces = CsvTable::new(&force_columns::<D>());
     let end = case.simulate.end_time;
@@ -71,7 +91,11 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
     let mut next_frame;
     let (mut iters, mut unconverged) = (0u64, 0u64);
     let mut warned_fixed = false;
-    let write_frame = |sim: &Simulation<D>, frame: usize, pvd: &mut PvdCollection, tables: [&CsvTable; 3]| -> anyhow::Result<()> {
+    let write_frame = |sim: &Simulation<D>,
+                       frame: usize,
+                       pvd: &mut PvdCollection,
+                       tables: [&CsvTable; 3]|
+     -> anyhow::Result<()> {
         let name = format!("fluid_{frame:06}.vtu");
         io::write_vtu(&dir.join(&name), &sim.state.fluid.point_cloud())?;
         pvd.push(sim.state.time, name);
@@ -96,7 +120,11 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
     record(&sim, &mut gauges, &mut forces);
     write_frame(&sim, frame, &mut pvd, [&solver, &gauges, &forces])?;
     frame += 1;
-    next_frame = if interval > 0.0 { interval } else { f64::INFINITY };
+    next_frame = if interval > 0.0 {
+        interval
+    } else {
+        f64::INFINITY
+    };
     let result = loop {
         if sim.state.time >= end - 1e-12 {
             break Ok(());
@@ -124,9 +152,19 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
         }
         let t = &rep.times;
         solver.push_row(&[
-            sim.state.time, rep.dt, rep.alpha, rep.iterations as f64, rep.residual,
-            if rep.converged { 1.0 } else { 0.0 }, rep.density_error, rep.u_max, rep.dt_limit,
-            t.neighbors, t.assembly, t.solve, t.rest,
+            sim.state.time,
+            rep.dt,
+            rep.alpha,
+            rep.iterations as f64,
+            rep.residual,
+            if rep.converged { 1.0 } else { 0.0 },
+            rep.density_error,
+            rep.u_max,
+            rep.dt_limit,
+            t.neighbors,
+            t.assembly,
+            t.solve,
+            t.rest,
         ]);
         let is_last = sim.state.time >= end - 1e-12;
         if sim.state.time >= next_frame - 1e-12 || is_last {

@@ -14,7 +14,8 @@ pub fn case(name: &str, sets: &[&str]) -> Case {
         .iter()
         .map(|s| config::parse_override(s).unwrap_or_else(|e| panic!("{e}")))
         .collect();
-    config::load_case(&root().join("cases").join(name), &overrides).unwrap_or_else(|e| panic!("{e}"))
+    config::load_case(&root().join("cases").join(name), &overrides)
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Read a reference CSV of tests/data: '#' lines are its header comments, then a column row.
