@@ -83,3 +83,24 @@ pub fn jitter<const D: usize>(sim: &mut Simulation<D>, amplitude: f64, seed: u64
         *x += d;
     }
 }
+
+/// Linear interpolation in a time series of (t, value) sorted by t (clamped at the ends).
+pub fn interp(h: &[(f64, f64)], t: f64) -> f64 {
+    let k = h.partition_point(|p| p.0 < t).clamp(1, h.len() - 1);
+    let (a, b) = (h[k - 1], h[k]);
+    a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0)
+}
+
+/// RMS relative error of a simulated history against reference points (t, value) with
+/// 0 < t ≤ t_max, the history interpolated at the reference times.
+pub fn rms_relative_error(history: &[(f64, f64)], reference: &[(f64, f64)], t_max: f64) -> f64 {
+    let pts: Vec<_> = reference
+        .iter()
+        .filter(|p| p.0 > 0.0 && p.0 <= t_max)
+        .collect();
+    let sum: f64 = pts
+        .iter()
+        .map(|(t, z)| ((interp(history, *t) - z) / z).powi(2))
+        .sum();
+    (sum / pts.len() as f64).sqrt()
+}

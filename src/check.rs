@@ -29,13 +29,7 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
             (a.min(x[z]), b.max(x[z]))
         });
-    let u0 = sim
-        .state
-        .fluid
-        .vel
-        .iter()
-        .map(|v| v.norm())
-        .fold(0.0, f64::max);
+    let u0 = sim.state.fluid.max_speed();
     let u_scale = u0.max((2.0 * case.fluid.gravity * (hi - lo).max(par.d0)).sqrt());
     let dt = crate::isph::initial_dt(par, u_scale);
     let steps = (case.simulate.end_time / dt).ceil();

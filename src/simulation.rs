@@ -25,7 +25,7 @@ impl<const D: usize> Simulation<D> {
         let (mut fluid, walls, setup) = scenario::build::<D>(case, par.radius)?;
         let order = neighbors::cell_order(&fluid.pos, par.radius);
         fluid.permute(&order);
-        let u0 = fluid.vel.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        let u0 = fluid.max_speed();
         let nf = fluid.len();
         let mut walls = walls;
         let nb = Neighborhood::for_fluid(&par, &fluid, &walls);

@@ -6,7 +6,7 @@
 
 mod common;
 
-use washout::analysis::front_x;
+use washout::analysis::{front_x, interp, rms_relative_error};
 use washout::simulation::Simulation;
 
 const A: f64 = 1.0;
@@ -28,19 +28,8 @@ fn front_history(d0: f64) -> Vec<(f64, f64)> {
     out
 }
 
-fn interp(h: &[(f64, f64)], t: f64) -> f64 {
-    let k = h.partition_point(|p| p.0 < t).clamp(1, h.len() - 1);
-    let (a, b) = (h[k - 1], h[k]);
-    a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0)
-}
-
 fn rms_error(h: &[(f64, f64)], data: &[(f64, f64)]) -> f64 {
-    let pts: Vec<_> = data.iter().filter(|p| p.0 > 0.0 && p.0 <= T_MAX).collect();
-    (pts.iter()
-        .map(|(t, z)| ((interp(h, *t) - z) / z).powi(2))
-        .sum::<f64>()
-        / pts.len() as f64)
-        .sqrt()
+    rms_relative_error(h, data, T_MAX)
 }
 
 fn datasets() -> Vec<(&'static str, Vec<(f64, f64)>)> {

@@ -43,13 +43,7 @@ fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) 
         .filter(|x| solids.distance(x).map(|(s, _, _)| s < 0.0).unwrap_or(false))
         .count();
     let depth = fit.surface;
-    let u_max = sim
-        .state
-        .fluid
-        .vel
-        .iter()
-        .map(|v| v.norm())
-        .fold(0.0, f64::max);
+    let u_max = sim.state.fluid.max_speed();
     // The fitted line against the exact profile of the reference file, rescaled to this depth.
     let reference = common::reference("hydrostatic_exact_pressure_profile_H1m.csv");
     let rho = sim.par.rho0;

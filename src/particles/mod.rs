@@ -35,6 +35,11 @@ impl<const D: usize> FluidSet<D> {
         self.free_surface.push(false);
     }
 
+    /// Largest particle speed (0 for an empty set).
+    pub fn max_speed(&self) -> f64 {
+        self.vel.iter().map(|v| v.norm()).fold(0.0, f64::max)
+    }
+
     /// Reorder every field by `perm` (new index k takes old index perm[k]).
     pub fn permute(&mut self, perm: &[u32]) {
         fn apply<T: Copy>(v: &mut Vec<T>, perm: &[u32]) {
