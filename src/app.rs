@@ -45,7 +45,15 @@ fn is_case_file(path: &Path) -> bool {
 
 fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
     let dir = stages::stage_dir(out, &case.name, "simulate");
-    let hash = stages::fnv1a(format!("{case:?}{}", env!("CARGO_PKG_VERSION")).as_bytes());
+    // Results are identical only for a fixed thread count, so it is an input of the stage.
+    let hash = stages::fnv1a(
+        format!(
+            "{case:?}{}{}",
+            env!("CARGO_PKG_VERSION"),
+            rayon::current_num_threads()
+        )
+        .as_bytes(),
+    );
     if !force && stages::recorded_hash(&dir) == Some(hash) {
         if !cli.quiet {
             println!(
@@ -55,7 +63,6 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Re
         }
         return Ok(());
     }
-    // An output folder that cannot be created is an output I/O error (exit code 4).
     stages::mark_started(&dir).map_err(|source| crate::io::IoError::Write {
         path: dir.clone(),
         source,

@@ -271,6 +271,8 @@ simulate:
         assert!(msg.contains("carve: true"), "{msg}");
     }
     assert!(!dir.join("outputs/overlap/simulate/stage.json").exists());
+    // A set-up error leaves no folder behind.
+    assert!(!dir.join("outputs/overlap").exists());
 }
 
 // 2. The files of the simulate stage.
@@ -431,6 +433,52 @@ fn frame_files(dir: &Path) -> Vec<String> {
         .collect();
     names.sort();
     names
+}
+
+/// A shorter rerun into the same folder leaves only its own frames, all listed in the pvd.
+#[test]
+fn rerun_removes_stale_frames() {
+    let dir = temp_dir("cli-stale");
+    copy_case("hydrostatic_2d.yaml", &dir);
+    let base = [
+        "simulate",
+        "hydrostatic_2d.yaml",
+        "--out",
+        "out",
+        "-q",
+        "--set",
+        "resolution.d0=0.05",
+    ];
+    let mut long = base.to_vec();
+    long.extend([
+        "--set",
+        "simulate.end_time=0.06",
+        "--set",
+        "output.frame_interval=0.01",
+    ]);
+    ok(&washout(&dir, &long));
+    let sim = dir.join("out/hydrostatic_2d/simulate");
+    let before = frame_files(&sim).len();
+    let mut short = base.to_vec();
+    short.extend([
+        "--set",
+        "simulate.end_time=0.02",
+        "--set",
+        "output.frame_interval=0.01",
+    ]);
+    ok(&washout(&dir, &short));
+    let after = frame_files(&sim);
+    let listed = washout::io::read_pvd(&sim.join("fluid.pvd")).unwrap();
+    assert!(
+        after.len() < before,
+        "{} frames before, {} after",
+        before,
+        after.len()
+    );
+    assert_eq!(
+        after,
+        listed.iter().map(|e| e.1.clone()).collect::<Vec<_>>()
+    );
 }
 
 fn assert_reproducible(threads: &str) {

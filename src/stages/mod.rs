@@ -35,13 +35,35 @@ pub fn recorded_hash(dir: &Path) -> Option<u64> {
     }
 }
 
-/// Mark the stage incomplete before it starts writing, so an interrupted run is redone.
+/// Mark the stage incomplete before it starts, so an interrupted run is redone. Creates
+/// nothing: the stage makes its folder only once its set-up has succeeded.
 pub fn mark_started(dir: &Path) -> std::io::Result<()> {
-    std::fs::create_dir_all(dir)?;
     match std::fs::remove_file(dir.join(MARKER)) {
         Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(e),
         _ => Ok(()),
     }
+}
+
+/// Make the stage folder and remove the files a previous run left that this run may not
+/// rewrite (frames beyond its own last one), so that the folder holds one run only.
+pub fn prepare(dir: &Path, stale: impl Fn(&str) -> bool) -> Result<(), crate::io::IoError> {
+    let err = |source| crate::io::IoError::Write {
+        path: dir.to_path_buf(),
+        source,
+    };
+    std::fs::create_dir_all(dir).map_err(err)?;
+    for entry in std::fs::read_dir(dir).map_err(err)? {
+        let path = entry.map_err(err)?.path();
+        if path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .is_some_and(&stale)
+        {
+            std::fs::remove_file(&path)
+                .map_err(|source| crate::io::IoError::Write { path, source })?;
+        }
+    }
+    Ok(())
 }
 
 /// Record a complete run with its input hash.

@@ -5,7 +5,6 @@
 use crate::config::model::{Case, GaugeKind};
 use crate::io::{self, CsvTable, PvdCollection};
 use crate::simulation::Simulation;
-use anyhow::Context;
 use std::path::Path;
 use std::time::Instant;
 
@@ -62,8 +61,9 @@ fn force_columns<const D: usize>() -> Vec<String> {
 pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Result<Summary> {
     let start = Instant::now();
     let mut sim = Simulation::<D>::new(case)?;
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("cannot create output folder {}", dir.display()))?;
+    super::prepare(dir, |name| {
+        name.starts_with("fluid_") && name.ends_with(".vtu")
+    })?;
     io::write_vtu(&dir.join("walls.vtu"), &sim.state.walls.point_cloud())?;
     io::write_vtu(&dir.join("markers.vtu"), &sim.state.walls.marker_cloud())?;
     let mut pvd = PvdCollection::default();
