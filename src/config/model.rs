@@ -145,6 +145,8 @@ pub struct Shifting {
 pub struct Solver {
     pub tolerance: f64,
     pub max_iterations: usize,
+    /// `jacobi` (default) or `ilu0`.
+    pub preconditioner: crate::linalg::PreconditionerKind,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -182,6 +182,7 @@ pub struct Shifting {
 pub struct Solver {
     pub tolerance: Option<Num>,
     pub max_iterations: Option<Num>,
+    pub preconditioner: Option<crate::linalg::PreconditionerKind>,
 }
 
 #[derive(Debug, Default, Deserialize)]

@@ -113,6 +113,7 @@ fn solver(raw: &raw::Solver, path: &YamlPath) -> Checked<model::Solver> {
                 "expected a smaller whole number",
             )
         })?,
+        preconditioner: raw.preconditioner.unwrap_or_default(),
     })
 }
 

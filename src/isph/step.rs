@@ -106,6 +106,7 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
         &SolveOptions {
             tolerance: par.solver.tolerance,
             max_iterations: par.solver.max_iterations,
+            preconditioner: par.solver.preconditioner,
         },
     );
     times.solve += elapsed(&mut clock);

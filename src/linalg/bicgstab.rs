@@ -29,7 +29,7 @@
 //! claims convergence the true residual is recomputed; if it is still above the tolerance the
 //! iteration restarts from the true residual (a bounded number of times).
 
-use crate::linalg::CsrMatrix;
+use crate::linalg::{CsrMatrix, Preconditioner, PreconditionerKind};
 use crate::reduce;
 use rayon::prelude::*;
 
@@ -54,6 +54,7 @@ pub struct SolveOptions {
     pub tolerance: f64,
     /// Iteration limit (one iteration = two matrix–vector products).
     pub max_iterations: usize,
+    pub preconditioner: PreconditionerKind,
 }
 
 impl Default for SolveOptions {
@@ -61,6 +62,7 @@ impl Default for SolveOptions {
         Self {
             tolerance: 1e-8,
             max_iterations: 10_000,
+            preconditioner: PreconditionerKind::Jacobi,
         }
     }
 }
@@ -166,11 +168,7 @@ pub fn bicgstab(a: &CsrMatrix, b: &[f64], x: &mut [f64], opts: &SolveOptions) ->
         return SolveReport::failed("initial guess contains NaN or infinity".into());
     }
 
-    let mut inv_diag = a.diagonal();
-    let zero_diagonal_rows = inv_diag.par_iter().filter(|&&d| d == 0.0).count();
-    inv_diag
-        .par_iter_mut()
-        .for_each(|d| *d = if *d == 0.0 { 1.0 } else { 1.0 / *d });
+    let (precond, zero_diagonal_rows) = Preconditioner::build(a, opts.preconditioner);
 
     let threshold = tol * b_norm;
     let mut r = vec![0.0; n];
@@ -221,7 +219,7 @@ pub fn bicgstab(a: &CsrMatrix, b: &[f64], x: &mut [f64], opts: &SolveOptions) ->
                 let beta = (rho / rho_old) * (alpha / omega);
                 update(&mut p, |i, pi| r[i] + beta * (pi - omega * v[i]));
             }
-            update(&mut p_hat, |i, _| inv_diag[i] * p[i]);
+            precond.apply(&p, &mut p_hat);
             a.mul_vec(&p_hat, &mut v);
             let rv = reduce::dot(&r_hat, &v);
             alpha = rho / rv;
@@ -241,7 +239,7 @@ pub fn bicgstab(a: &CsrMatrix, b: &[f64], x: &mut [f64], opts: &SolveOptions) ->
                 update(x, |i, xi| xi + alpha * p_hat[i]);
                 break None;
             }
-            update(&mut s_hat, |i, _| inv_diag[i] * r[i]);
+            precond.apply(&r, &mut s_hat);
             a.mul_vec(&s_hat, &mut t);
             let tt = reduce::dot(&t, &t);
             let ts = reduce::dot(&t, &r);
@@ -354,6 +352,7 @@ mod tests {
     const TIGHT: SolveOptions = SolveOptions {
         tolerance: 1e-10,
         max_iterations: 10_000,
+        preconditioner: PreconditionerKind::Jacobi,
     };
 
     /// Solves from x = 0 to 1e-10 and checks the report, the true residual and the agreement
@@ -471,6 +470,7 @@ mod tests {
         let opts = SolveOptions {
             tolerance: 1e-10,
             max_iterations: 5,
+            ..Default::default()
         };
         let report = bicgstab(&a, &b, &mut x, &opts);
         assert!(!report.converged, "{report:?}");
@@ -491,6 +491,7 @@ mod tests {
         let opts = SolveOptions {
             tolerance: 0.0,
             max_iterations: 100_000,
+            ..Default::default()
         };
         let report = bicgstab(&a, &b, &mut x, &opts);
         assert!(!report.converged, "{report:?}");
@@ -625,6 +626,7 @@ mod tests {
             let opts = SolveOptions {
                 tolerance: tol,
                 max_iterations: 100_000,
+                ..Default::default()
             };
             let run_ours = |threads: usize| {
                 rayon::ThreadPoolBuilder::new()

@@ -7,10 +7,12 @@
 
 pub mod bicgstab;
 pub mod csr;
+pub mod precond;
 pub mod small;
 
 pub use bicgstab::{bicgstab, SolveOptions, SolveReport};
 pub use csr::CsrMatrix;
+pub use precond::{Preconditioner, PreconditionerKind};
 
 /// Matrices shared by the tests of this module and its submodules.
 #[cfg(test)]
