@@ -168,8 +168,6 @@ pub fn bicgstab(a: &CsrMatrix, b: &[f64], x: &mut [f64], opts: &SolveOptions) ->
         return SolveReport::failed("initial guess contains NaN or infinity".into());
     }
 
-    let (precond, zero_diagonal_rows) = Preconditioner::build(a, opts.preconditioner);
-
     let threshold = tol * b_norm;
     let mut r = vec![0.0; n];
     let mut r_hat = vec![0.0; n];
@@ -190,6 +188,13 @@ pub fn bicgstab(a: &CsrMatrix, b: &[f64], x: &mut [f64], opts: &SolveOptions) ->
     let mut r_norm = norm(&r);
     // Whether `r_norm` is the true residual norm of the current x.
     let mut r_is_true = true;
+    // A warm start that has already converged (still water) does not pay for a factorisation.
+    let kind = if r_norm <= threshold {
+        PreconditionerKind::Jacobi
+    } else {
+        opts.preconditioner
+    };
+    let (precond, zero_diagonal_rows) = Preconditioner::build(a, kind);
 
     'restart: loop {
         if r_norm <= threshold {
