@@ -3,8 +3,9 @@
 //! an unknown of the same PPE with the row p_w − Σ_f w̃_wf p_f = ρ₀ (g − a_w)·Σ_f w̃_wf r_wf
 //! (Shepard weights over fluid neighbours of the wall particle itself, r_wf = x_w − x_f); the
 //! wall velocity is the same β-blend (eq. 12) of the extrapolated fluid velocity in the viscous
-//! term, and the wall's own velocity in the divergence (the usual ISPH treatment of fixed wall
-//! particles, which imposes no-penetration through the PPE source).
+//! term, and the extrapolated velocity itself in the divergence, so that no-penetration is
+//! imposed once, by the pressure row (DESIGN §2; with the wall's own velocity in the divergence
+//! as well the still tank's slope came out 1.46 and it leaked by step 30).
 
 use super::{mirror_velocity, shepard_fluid, Row};
 use crate::isph::{Neighborhood, Params};
@@ -18,23 +19,27 @@ pub(super) fn update_velocities<const D: usize>(
     walls: &mut WallSet<D>,
     fluid_vel: &[Vector<D>],
 ) {
-    let out: Vec<(Vector<D>, bool)> = (0..walls.len())
+    let out: Vec<(Vector<D>, Vector<D>, bool)> = (0..walls.len())
         .into_par_iter()
         .map(|w| {
-            let (vv, wet) = shepard_fluid(par, nb, &walls.pos[w], w, fluid_vel);
+            // The probe is the wall particle itself, deep in the solid: its support is mostly wall
+            // and the padding beyond, so the wet fraction of the markers does not apply; a
+            // dummy wall is dry only without any fluid neighbour.
+            let (vv, _) = shepard_fluid(par, nb, &walls.pos[w], w, fluid_vel);
             let uw = walls.wall_vel[w];
             match vv {
                 Some(vv) => (
                     uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta),
-                    !wet,
+                    vv,
+                    false,
                 ),
-                None => (uw, true),
+                None => (uw, uw, true),
             }
         })
         .collect();
-    for (w, (visc, dry)) in out.into_iter().enumerate() {
+    for (w, (visc, div, dry)) in out.into_iter().enumerate() {
         walls.vel_visc[w] = visc;
-        walls.vel_div[w] = walls.wall_vel[w];
+        walls.vel_div[w] = div;
         walls.dry[w] = dry;
     }
 }
