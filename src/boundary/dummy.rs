@@ -7,42 +7,11 @@
 //! imposed once, by the pressure row (DESIGN §2; with the wall's own velocity in the divergence
 //! as well the still tank's slope came out 1.46 and it leaked by step 30).
 
-use super::{mirror_velocity, shepard_fluid, Row};
+use super::Row;
 use crate::isph::{Neighborhood, Params};
 use crate::particles::WallSet;
 use crate::Vector;
 use rayon::prelude::*;
-
-pub(super) fn update_velocities<const D: usize>(
-    par: &Params<D>,
-    nb: &Neighborhood<D>,
-    walls: &mut WallSet<D>,
-    fluid_vel: &[Vector<D>],
-) {
-    let out: Vec<(Vector<D>, Vector<D>, bool)> = (0..walls.len())
-        .into_par_iter()
-        .map(|w| {
-            // The probe is the wall particle itself, deep in the solid: its support is mostly wall
-            // and the padding beyond, so the wet fraction of the markers does not apply; a
-            // dummy wall is dry only without any fluid neighbour.
-            let (vv, _) = shepard_fluid(par, nb, &walls.pos[w], w, fluid_vel);
-            let uw = walls.wall_vel[w];
-            match vv {
-                Some(vv) => (
-                    uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta),
-                    vv,
-                    false,
-                ),
-                None => (uw, uw, true),
-            }
-        })
-        .collect();
-    for (w, (visc, div, dry)) in out.into_iter().enumerate() {
-        walls.vel_visc[w] = visc;
-        walls.vel_div[w] = div;
-        walls.dry[w] = dry;
-    }
-}
 
 pub(super) fn pressure_rows<const D: usize>(
     par: &Params<D>,

@@ -32,34 +32,6 @@ pub fn mirror_velocity<const D: usize>(v: &Vector<D>, n: &Vector<D>, beta: f64) 
     m * v * beta - v * (1.0 - beta)
 }
 
-pub(super) fn update_velocities<const D: usize>(
-    par: &Params<D>,
-    nb: &Neighborhood<D>,
-    walls: &mut WallSet<D>,
-    fluid_vel: &[Vector<D>],
-) {
-    let out: Vec<(Vector<D>, Vector<D>, bool)> = (0..walls.len())
-        .into_par_iter()
-        .map(|w| {
-            let (vv, wet) = shepard_fluid(par, nb, &walls.marker[w], w, fluid_vel);
-            let uw = walls.wall_vel[w];
-            match vv {
-                Some(vv) => (
-                    uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta),
-                    vv,
-                    !wet,
-                ),
-                None => (uw, uw, true),
-            }
-        })
-        .collect();
-    for (w, (visc, div, dry)) in out.into_iter().enumerate() {
-        walls.vel_visc[w] = visc;
-        walls.vel_div[w] = div;
-        walls.dry[w] = dry;
-    }
-}
-
 /// f_v of every marker (DESIGN §2): ν∇²u + g interpolated at the marker, plus the normal
 /// velocity of water still moving into the wall beyond a dead band, over Δt (see the module
 /// documentation).

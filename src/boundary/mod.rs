@@ -12,6 +12,7 @@ use crate::config::model::BoundaryKind;
 use crate::isph::{Neighborhood, Params};
 use crate::particles::WallSet;
 use crate::Vector;
+use rayon::prelude::*;
 
 /// A probe is dry when the fluid fills less than this fraction of the part of its support not
 /// occupied by walls, Σ_f V W / (1 − Σ_w V W) (the sums are 1 for a full support); the wall
@@ -51,16 +52,44 @@ pub(crate) fn shepard_fluid<const D: usize>(
     ((sf > 0.0).then(|| acc / sf), wet)
 }
 
-/// Set each wall particle's velocities from the fluid velocity field (eqs. 8–12, or Adami).
+/// Set each wall particle's velocities from the fluid velocity field around its probe (the
+/// marker, eqs. 8–12; or, for dummy walls, the wall particle itself, Adami): the β-blend of
+/// eq. 12 in the viscous term, the probe's own velocity in the divergence, and the dry flag.
 pub fn update_velocities<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
     walls: &mut WallSet<D>,
     fluid_vel: &[Vector<D>],
 ) {
-    match par.boundary {
-        BoundaryKind::VirtualMarker => marker::update_velocities(par, nb, walls, fluid_vel),
-        BoundaryKind::Dummy => dummy::update_velocities(par, nb, walls, fluid_vel),
+    let probes = match par.boundary {
+        BoundaryKind::VirtualMarker => &walls.marker,
+        BoundaryKind::Dummy => &walls.pos,
+    };
+    let out: Vec<(Vector<D>, Vector<D>, bool)> = (0..walls.len())
+        .into_par_iter()
+        .map(|w| {
+            let (vv, wet) = shepard_fluid(par, nb, &probes[w], w, fluid_vel);
+            let uw = walls.wall_vel[w];
+            match vv {
+                Some(vv) => {
+                    let dry = match par.boundary {
+                        BoundaryKind::VirtualMarker => !wet,
+                        // A dummy probe is the wall particle, deep in the solid: its support is
+                        // mostly wall and the padding beyond, so the markers' wet fraction does
+                        // not apply; a dummy wall is dry only without any fluid neighbour.
+                        BoundaryKind::Dummy => false,
+                    };
+                    let visc = uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta);
+                    (visc, vv, dry)
+                }
+                None => (uw, uw, true),
+            }
+        })
+        .collect();
+    for (w, (visc, div, dry)) in out.into_iter().enumerate() {
+        walls.vel_visc[w] = visc;
+        walls.vel_div[w] = div;
+        walls.dry[w] = dry;
     }
 }
 

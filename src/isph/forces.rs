@@ -6,6 +6,7 @@
 use super::{Neighborhood, Params};
 use crate::particles::WallSet;
 use crate::Vector;
+use rayon::prelude::*;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WallForce<const D: usize> {
@@ -50,8 +51,9 @@ pub fn wall_forces<const D: usize>(
         }
         [fp, fv]
     };
-    let fp = crate::reduce::sum_vec(nf, |i| per_particle(i)[0]);
-    let fv = crate::reduce::sum_vec(nf, |i| per_particle(i)[1]);
+    let parts: Vec<[Vector<D>; 2]> = (0..nf).into_par_iter().map(per_particle).collect();
+    let fp = crate::reduce::sum_vec(nf, |i| parts[i][0]);
+    let fv = crate::reduce::sum_vec(nf, |i| parts[i][1]);
     WallForce {
         pressure: fp,
         viscous: fv,
