@@ -175,6 +175,8 @@ pub struct Simulate {
     pub boundary: BoundaryKind,
     pub beta: f64,
     pub relaxation: Relaxation,
+    /// θ of the position update r^{n+1} = rⁿ + Δt [(1 + θ) u^{n+1} − θ uⁿ] (`isph::step`).
+    pub position_theta: f64,
     pub turbulence: Turbulence,
     pub smagorinsky: f64,
     pub free_surface: FreeSurface,

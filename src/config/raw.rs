@@ -150,6 +150,7 @@ pub struct Simulate {
     pub beta: Option<Num>,
     pub alpha: Option<Num>,
     pub alpha_tau: Option<Num>,
+    pub position_theta: Option<Num>,
     pub turbulence: Option<Turbulence>,
     pub smagorinsky: Option<Num>,
     #[serde(default)]

@@ -35,6 +35,12 @@ pub fn simulate(raw: &raw::Simulate, path: &YamlPath, dim: usize) -> Checked<mod
         boundary: raw.boundary.unwrap_or(model::BoundaryKind::VirtualMarker),
         beta: plain(raw.beta.as_ref(), 0.8, "beta", Range::UNIT)?,
         relaxation,
+        position_theta: plain(
+            raw.position_theta.as_ref(),
+            0.5,
+            "position_theta",
+            Range::closed(-0.5, 1.0),
+        )?,
         turbulence: raw.turbulence.unwrap_or(model::Turbulence::None),
         smagorinsky: plain(
             raw.smagorinsky.as_ref(),

@@ -1,7 +1,12 @@
 //! One ISPH step from n to n+1 (DESIGN §2, paper §2.2):
 //! 1. predictor u* (viscosity, SPS, gravity);  2. summation density ρ* and free surface;
 //! 3. PPE (eq. 4) with the wall rows (eq. 16), BiCGSTAB;  4. corrector u^{n+1} = u* − Δt∇p/ρ₀,
-//!    r^{n+1} = rⁿ + Δt (uⁿ + u^{n+1})/2;  5. optional shifting;  then the next Δt.
+//!    r^{n+1} = rⁿ + Δt [(1 + θ) u^{n+1} − θ uⁿ];  5. optional shifting;  then the next Δt.
+//!
+//! The position update's θ: with the pressure of rⁿ acting as an explicit force, a surface
+//! wave of frequency ω is amplified by 1 − θω²Δt²/2 per step (in energy) — θ = −½ (the
+//! trapezoid (uⁿ + u^{n+1})/2 of DESIGN §2) amplifies, θ = 0 (symplectic Euler) is neutral,
+//! θ = ½ (default) damps; measured on the still tank in ARCHITECTURE.md.
 
 use super::{
     corrector, density, health, ppe, predictor, shifting, sps, timestep, BlowUpError, Neighborhood,
@@ -117,9 +122,10 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
         .into_par_iter()
         .map(|i| u_star[i] - grad[i] * dt)
         .collect();
+    let theta = par.position_theta;
     let mut pos_new: Vec<Vector<D>> = (0..nf)
         .into_par_iter()
-        .map(|i| st.fluid.pos[i] + (st.fluid.vel[i] + u_new[i]) * (0.5 * dt))
+        .map(|i| st.fluid.pos[i] + (u_new[i] * (1.0 + theta) - st.fluid.vel[i] * theta) * dt)
         .collect();
 
     // 5. Shifting.
