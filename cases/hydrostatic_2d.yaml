@@ -3,7 +3,8 @@
 # condition (eq. 16) at rest — p = rho g (H - z), the force on the walls equal to the weight of
 # the water, no drift or spurious motion over 10^4 steps.
 # Reference: exact hydrostatics, tests/data/hydrostatic_exact_pressure_profile_H1m.csv.
-# H/d0 = 40 (the core issue's resolution requirement).
+# H/d0 = 40 (the core issue's resolution requirement), 0.5 m wide (800 particles) so that the
+# 10^4-step test stays within about half a minute.
 version: 1
 case: hydrostatic_2d
 dimension: 2
@@ -13,12 +14,12 @@ fluid:
   gravity: 9.81
   regions:
     - min: [0.0, 0.0]
-      max: [1.0, 1.0]
+      max: [0.5, 1.0]
 walls:
-  - tank: { min: [0.0, 0.0], max: [1.0, 1.3], open_top: true }
+  - tank: { min: [0.0, 0.0], max: [0.5, 1.3], open_top: true }
 domain:
   min: [-0.2, -0.2]
-  max: [1.2, 1.5]
+  max: [0.7, 1.5]
 resolution:
   d0: 0.025
   h_over_d0: 1.5
@@ -31,5 +32,5 @@ simulate:
 output:
   frame_interval: 1.0
   gauges:
-    - { name: p_bottom, kind: pressure, at: [0.5, 0.0125] }
-    - { name: level, kind: level, at: [0.5, 0.0] }
+    - { name: p_bottom, kind: pressure, at: [0.25, 0.0125] }
+    - { name: level, kind: level, at: [0.25, 0.0] }

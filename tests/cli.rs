@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use washout::io::{read_csv, read_pvd, read_vtu};
 
-/// A short hydrostatic run: 400 fluid particles, 5 steps, 2 frames.
+/// A short hydrostatic run: 200 fluid particles, 5 steps, 2 frames.
 const SHORT: [&str; 4] = [
     "--set",
     "simulate.end_time=0.05",
@@ -284,14 +284,14 @@ fn simulate_writes_the_stage_files() {
     let mut args = vec!["simulate", "hydrostatic_2d.yaml", "--out", "out"];
     args.extend(SHORT);
     let text = ok(&washout(&dir, &args));
-    assert!(text.contains("400 fluid + 274 wall particles"), "{text}");
+    assert!(text.contains("200 fluid + 244 wall particles"), "{text}");
     let stage = dir.join("out/hydrostatic_2d/simulate");
 
     let json = stage_json(&stage);
     assert_eq!(json["complete"], true, "{json}");
     let run = &json["run"];
     let fluid = run["fluid_particles"].as_u64().unwrap() as usize;
-    assert_eq!(fluid, 400);
+    assert_eq!(fluid, 200);
     let steps = run["steps"].as_u64().unwrap() as usize;
     assert!(steps >= 1, "{json}");
 
@@ -369,7 +369,7 @@ fn run_skips_an_up_to_date_stage() {
     let mut args = vec!["run", "pipeline.yaml", "--out", "out"];
     args.extend(SHORT);
     let ran =
-        |text: &str| text.contains("fluid + 274 wall particles") && !text.contains("up to date");
+        |text: &str| text.contains("fluid + 244 wall particles") && !text.contains("up to date");
 
     let first = ok(&washout(&dir, &args));
     assert!(ran(&first), "{first}");
@@ -400,7 +400,7 @@ fn run_skips_an_up_to_date_stage() {
     sim.extend(["--set", "simulate.beta=0.7"]);
     let sixth = ok(&washout(&dir, &sim));
     assert!(ran(&sixth), "{sixth}");
-    check_frames(&stage, Some(400), 2);
+    check_frames(&stage, Some(200), 2);
 }
 
 // 4. Reproducibility for a fixed thread count.
@@ -569,7 +569,7 @@ fn check_a_case() {
         text.starts_with("hydrostatic_2d.yaml: 2D, d0 = 0.05 m"),
         "{text}"
     );
-    assert!(text.contains("particles: 400 fluid + 274 wall"), "{text}");
+    assert!(text.contains("particles: 200 fluid + 244 wall"), "{text}");
     let steps = estimated_steps(&text);
     assert!(
         (1..=100).contains(&steps),
@@ -580,7 +580,7 @@ fn check_a_case() {
         &dir,
         &["check", "hydrostatic_2d.yaml", "--out", "out"],
     ));
-    assert!(long.contains("particles: 1600 fluid"), "{long}");
+    assert!(long.contains("particles: 800 fluid"), "{long}");
     assert!(estimated_steps(&long) > 100 * steps, "{long}");
     assert!(!dir.join("out").exists(), "check must not write outputs");
 }
@@ -609,7 +609,7 @@ fn check_a_pipeline() {
     let mut args = vec!["check", "pipeline.yaml", "--out", "out"];
     args.extend(SHORT);
     let text = ok(&washout(&dir, &args));
-    assert!(text.contains("particles: 400 fluid + 274 wall"), "{text}");
+    assert!(text.contains("particles: 200 fluid + 244 wall"), "{text}");
     assert!(estimated_steps(&text) > 0);
     assert!(!out.exists(), "check must not write outputs");
 }

@@ -1,10 +1,8 @@
 //! Hydrostatic tanks at rest (core issue): pressure slope within 1 % of ρg, zero level within
 //! one d₀ of the particle surface, wall force within 1 % of the water's weight, no fluid
 //! particle inside a wall, max speed below 1 % of √(gH), surface drift below 0.1 d₀.
-//! The core issue asks for 10⁴ steps; the 2D tank runs 4·10³ (about 30 s) and the 3D one 300:
-//! with the damped position update (θ = ½) a zig-zag mode of the second particle layer still
-//! grows by ~0.2 % per step and reaches 10⁻³ √(gH) near step 9·10³ — an open item, see
-//! VALIDATION.md. The wall force is the surface integral of DESIGN §2.
+//! The 2D tank runs the core issue's 10⁴ steps, the 3D one 300 (about 20 s). The wall force is
+//! the surface integral of DESIGN §2.
 //! Reference: exact hydrostatics (tests/data/hydrostatic_exact_pressure_profile_H1m.csv).
 
 mod common;
@@ -107,9 +105,9 @@ fn assert_still(tag: &str, s: &Still) {
 }
 
 #[test]
-fn tank_2d_at_rest_for_four_thousand_steps() {
+fn tank_2d_at_rest_for_ten_thousand_steps() {
     let case = common::case("hydrostatic_2d.yaml", &[]);
-    let (s, sim) = run_still::<2>(&case, 4000);
+    let (s, sim) = run_still::<2>(&case, 10_000);
     assert!(sim.par.d0 * 40.0 <= 1.0 + 1e-12, "H/d0 must be at least 40");
     assert_still("2D tank", &s);
 }

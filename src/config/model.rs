@@ -177,6 +177,8 @@ pub struct Simulate {
     pub relaxation: Relaxation,
     /// θ of the position update r^{n+1} = rⁿ + Δt [(1 + θ) u^{n+1} − θ uⁿ] (`isph::step`).
     pub position_theta: f64,
+    /// Compression the density term of eq. 4 leaves alone (`isph::density::relaxed_error`).
+    pub density_dead_band: f64,
     pub turbulence: Turbulence,
     pub smagorinsky: f64,
     pub free_surface: FreeSurface,

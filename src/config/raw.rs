@@ -151,6 +151,7 @@ pub struct Simulate {
     pub alpha: Option<Num>,
     pub alpha_tau: Option<Num>,
     pub position_theta: Option<Num>,
+    pub density_dead_band: Option<Num>,
     pub turbulence: Option<Turbulence>,
     pub smagorinsky: Option<Num>,
     #[serde(default)]

@@ -41,6 +41,12 @@ pub fn simulate(raw: &raw::Simulate, path: &YamlPath, dim: usize) -> Checked<mod
             "position_theta",
             Range::closed(-0.5, 1.0),
         )?,
+        density_dead_band: plain(
+            raw.density_dead_band.as_ref(),
+            1.0e-3,
+            "density_dead_band",
+            Range::closed(0.0, 0.1),
+        )?,
         turbulence: raw.turbulence.unwrap_or(model::Turbulence::None),
         smagorinsky: plain(
             raw.smagorinsky.as_ref(),

@@ -64,3 +64,13 @@ pub fn density_and_surface<const D: usize>(
 pub fn compression<const D: usize>(par: &Params<D>, rho: f64) -> f64 {
     (rho / par.rho_ref - 1.0).max(0.0)
 }
+
+/// The compression the density term acts on: beyond the dead band ε (`simulate.
+/// density_dead_band`, default 10⁻³). Being one-sided, the term rectifies the round-off
+/// oscillations of still water: for any α ≥ 10⁻³ a mode of the near-surface layers then grew by
+/// ~0.2 %/step at the same rate (α = 10⁻⁶ and α = 0 did not grow; ARCHITECTURE.md). Compression
+/// below 0.1 % is within the summation density's own scatter on a disordered arrangement, so
+/// leaving it alone costs nothing measurable (dam-break front unchanged to 0.1 %).
+pub fn relaxed_error<const D: usize>(par: &Params<D>, rho: f64) -> f64 {
+    (compression(par, rho) - par.density_dead_band).max(0.0)
+}

@@ -1,6 +1,6 @@
 //! Step 3 (paper eq. 4): the pressure Poisson equation
-//!   ⟨∇²p⟩_i = ρ₀/Δt ⟨∇·u*⟩_i − α ρ₀ max(ρ*_i/ρ_ref − 1, 0)/Δt²,
-//! the density term relaxing compression (see `density::compression`),
+//!   ⟨∇²p⟩_i = ρ₀/Δt ⟨∇·u*⟩_i − α ρ₀ max(ρ*_i/ρ_ref − 1 − ε, 0)/Δt²,
+//! the density term relaxing compression beyond a dead band ε (see `density::relaxed_error`),
 //! with the Morris/Shao–Lo Laplacian Σ_j 2V (p_i − p_j) F_ij, the divergence
 //! ⟨∇·u*⟩_i = Σ_j V (u*_j − u*_i)·∇W_ij, p = 0 on free-surface particles, and the wall
 //! pressures as unknowns with their boundary rows (implicit Neumann condition, eq. 16).
@@ -82,7 +82,7 @@ pub fn assemble<const D: usize>(
             // that a linear pressure field solves the discrete equation exactly.
             let consistency = par.rho0 * grad_est[i].dot(&first_moment);
             let relaxation =
-                -alpha * par.rho0 * super::density::compression(par, rho[i]) / (dt * dt);
+                -alpha * par.rho0 * super::density::relaxed_error(par, rho[i]) / (dt * dt);
             let source = par.rho0 / dt * div + relaxation - consistency;
             (entries, -source)
         })
