@@ -35,7 +35,7 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     let steps = (case.simulate.end_time / dt).ceil();
     let mem = bytes_per_particle(D, mean_nb) * (nf + nw) as f64 / 1e6;
     let mut out = format!(
-        "{}: {}D, d0 = {} m, h = {:.4} m ({:?})\n  particles: {nf} fluid + {nw} wall ({} lattice points dropped next to walls)\n  \
+        "{}: {}D, d0 = {} m, h = {:.4} m ({:?})\n  particles: {nf} fluid + {nw} wall ({} lattice points carved out by solids)\n  \
          neighbours per fluid particle: {mean_nb:.1}\n  estimated Δt ≈ {dt:.3e} s at U ≈ {u_scale:.2} m/s → about {steps} steps to t = {} s\n  \
          estimated memory: {mem:.0} MB",
         case.path.display(),

@@ -2,7 +2,7 @@
 //! benchmarks share (step, forces on walls, gauges).
 
 use crate::config::model::{Case, Gauge, GaugeKind};
-use crate::geometry::Solids;
+use crate::geometry::{Shape, Solids};
 use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport, WallForce};
 use crate::neighbors;
 use crate::scenario::{self, SetupError, SetupReport};
@@ -85,24 +85,35 @@ impl<const D: usize> Simulation<D> {
     /// Pressure force of the fluid on the flat faces of the solids selected by `select(solid)`,
     /// by the surface integral of p_s = p_v − dρ₀ f·n̂ over the first layer of
     /// wall particles, each standing for an area d₀^(D−1) of every face it lies d₀/2 behind (a
-    /// particle in a box's corner for both faces); the cross-check of DESIGN §2. Exact sampling
-    /// on axis-aligned faces only (staircase walls need the mesh's area weights, issue 4).
+    /// particle in a box's corner for both faces), and under an inclined plane every wall
+    /// particle less than d₀ deep for the area d₀^(D−1) at its face point; the cross-check of
+    /// DESIGN §2. Meshes need the mesh's area weights (issue 5).
     /// Virtual-marker walls only.
     pub fn surface_force(&self, select: impl Fn(u16) -> bool) -> Vector<D> {
         let w = &self.state.walls;
         let d0 = self.par.d0;
         let area = d0.powi(D as i32 - 1);
         let mut f = Vector::<D>::zeros();
+        let on_face = |x: Vector<D>| {
+            self.solids
+                .distance(&x)
+                .is_some_and(|(s, _, _)| s.abs() < 1e-9 * d0)
+        };
         for k in (0..w.len()).filter(|&k| select(w.solid[k])) {
+            if let Shape::Plane { .. } = self.solids.shapes[w.solid[k] as usize] {
+                // Under an inclined plane the lattice points with 0 < d < d₀ are d₀^(D−1)-dense
+                // per unit area: each stands for the area d₀^(D−1) at its face point x_w + d n̂.
+                let face = w.pos[k] + w.normal[k] * w.dist[k];
+                if w.dist[k] < d0 && on_face(face) {
+                    let ps = w.p[k] + self.par.rho0 * w.dist[k] * w.f_marker[k].dot(&w.normal[k]);
+                    f -= w.normal[k] * (ps * area);
+                }
+                continue;
+            }
             for axis in 0..D {
                 for sign in [-1.0, 1.0] {
                     let mut e = Vector::<D>::zeros();
                     e[axis] = sign;
-                    let on_face = |x: Vector<D>| {
-                        self.solids
-                            .distance(&x)
-                            .is_some_and(|(s, _, _)| s.abs() < 1e-9 * d0)
-                    };
                     // The face point d₀/2 away, with fluid lattice d₀/2 beyond it.
                     if on_face(w.pos[k] + e * (0.5 * d0))
                         && self

@@ -20,6 +20,10 @@ struct Still {
     speed_ratio: f64,
     drift_d0: f64,
     profile_error: f64,
+    /// Largest |p_face − ρg(z₀ − z_face)|/(ρgH) over the wet first-layer wall particles more
+    /// than d₀ below the surface, p_face = p_w + ρ₀ d f_v·n̂ at the face point x_w + d n̂: the
+    /// Neumann condition (eq. 16) and its sign, on every wall orientation of the case.
+    face_error: f64,
 }
 
 fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) {
@@ -43,9 +47,20 @@ fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) 
         .count();
     let depth = fit.surface;
     let u_max = sim.state.fluid.max_speed();
+    let w = &sim.state.walls;
+    let rho = sim.par.rho0;
+    let face_error = (0..w.len())
+        .filter(|&k| !w.dry[k] && w.dist[k] < sim.par.d0)
+        .map(|k| {
+            let face = w.pos[k] + w.normal[k] * w.dist[k];
+            let p_face = w.p[k] + rho * w.dist[k] * w.f_marker[k].dot(&w.normal[k]);
+            (face[D - 1], p_face)
+        })
+        .filter(|&(z, _)| z < fit.surface - sim.par.d0)
+        .map(|(z, p)| ((p - rho * g * (fit.zero_level - z)) / (rho * g * depth)).abs())
+        .fold(0.0, f64::max);
     // The fitted line against the exact profile of the reference file, rescaled to this depth.
     let reference = common::reference("hydrostatic_exact_pressure_profile_H1m.csv");
-    let rho = sim.par.rho0;
     let profile_error = reference
         .iter()
         .map(|row| {
@@ -63,6 +78,7 @@ fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) 
             speed_ratio: u_max / (g * depth).sqrt(),
             drift_d0: 2.0 * (mean_height(&sim) - h0) / sim.par.d0,
             profile_error,
+            face_error,
         },
         sim,
     )
@@ -71,14 +87,16 @@ fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) 
 fn assert_still(tag: &str, s: &Still) {
     eprintln!(
         "{tag}: slope/ρg = {:.5}, zero level − surface = {:+.3} d0, wall force/weight = {:.5}, \
-         inside walls = {}, max speed/√(gH) = {:.2e}, drift = {:+.4} d0, profile error = {:.2e}",
+         inside walls = {}, max speed/√(gH) = {:.2e}, drift = {:+.4} d0, profile error = {:.2e}, \
+         wall face pressure error = {:.2e}",
         s.slope_ratio,
         s.zero_offset_d0,
         s.force_ratio,
         s.inside_walls,
         s.speed_ratio,
         s.drift_d0,
-        s.profile_error
+        s.profile_error,
+        s.face_error
     );
     assert!(
         (s.slope_ratio - 1.0).abs() < 0.01,
@@ -102,6 +120,11 @@ fn assert_still(tag: &str, s: &Still) {
         s.speed_ratio
     );
     assert!(s.drift_d0.abs() < 0.1, "{tag}: drift {} d0", s.drift_d0);
+    assert!(
+        s.face_error < 0.01,
+        "{tag}: wall face pressure off hydrostatics by {} ρgH",
+        s.face_error
+    );
 }
 
 #[test]
@@ -119,8 +142,9 @@ fn tank_3d_at_rest() {
     assert_still("3D tank", &s);
 }
 
+/// A 30° plane floor rising to the right wall: a staircase of wall particles whose normals and
+/// distances are not lattice-aligned, so the Neumann sign is tested off the axes.
 #[test]
-#[ignore = "open: the staircase of wall particles under a 30° wall blows up at step 67 (VALIDATION.md)"]
 fn tank_2d_with_a_30_degree_wall() {
     let case = common::case("hydrostatic_slope_2d.yaml", &[]);
     let (s, _) = run_still::<2>(&case, 1000);

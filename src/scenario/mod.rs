@@ -21,8 +21,10 @@ pub struct SetupError {
 pub struct SetupReport {
     pub fluid: usize,
     pub walls: usize,
-    /// Region lattice points dropped because they lie within d₀/2 of a solid (staircase gaps)
-    /// or, for carving regions, inside one.
+    /// Region lattice points dropped because they lie inside a solid (carving regions): every
+    /// lattice point is either fluid (s ≥ 0) or wall (s < 0), so a staircase under an inclined
+    /// wall leaves no gap — a gap of up to d₀/2 had made the fluid along a 30° floor sparse
+    /// enough (ρ*/ρ_ref ≈ 0.8) to be flagged as free surface, and the tank blew up.
     pub dropped: usize,
 }
 
@@ -125,7 +127,7 @@ pub fn build<const D: usize>(
                         -s
                     )));
                 }
-                if s < 0.5 * d0 - tol {
+                if s < 0.0 {
                     report.dropped += 1;
                     continue;
                 }
