@@ -20,6 +20,7 @@ pub mod reduce;
 pub mod scenario;
 pub mod simulation;
 pub mod stages;
+pub mod voxelize;
 
 /// A point or vector in D dimensions. 2D cases live in the x–z plane: component 1 is z.
 pub type Vector<const D: usize> = nalgebra::SVector<f64, D>;

@@ -32,6 +32,7 @@ pub enum Unit {
     Kinematic,
     Acceleration,
     Speed,
+    Degree,
 }
 
 impl Unit {
@@ -44,6 +45,7 @@ impl Unit {
             Unit::Kinematic => "a number in m2/s (SI)",
             Unit::Acceleration => "a number in m/s2 (SI)",
             Unit::Speed => "a number in m/s (SI)",
+            Unit::Degree => "a number in degrees",
         }
     }
 }

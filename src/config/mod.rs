@@ -8,6 +8,7 @@ mod check;
 mod de;
 mod domain;
 mod error;
+mod mesh;
 pub mod model;
 mod overrides;
 mod path;

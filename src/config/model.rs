@@ -72,6 +72,31 @@ pub enum Solid {
     Box { min: Vec<f64>, max: Vec<f64> },
     /// The half-space behind a plane; `normal` (unit after validation) points into the fluid.
     Plane { point: Vec<f64>, normal: Vec<f64> },
+    /// A closed triangle mesh, loaded and checked during validation.
+    Mesh(MeshWall),
+}
+
+/// A mesh solid: where it came from, how it is placed, and the checked geometry.
+#[derive(Debug, Clone)]
+pub struct MeshWall {
+    /// The mesh file, resolved relative to the case file's folder.
+    pub file: PathBuf,
+    pub placement: crate::geometry::Placement,
+    /// Fill the solid with wall particles (PMS bodies) instead of a shell one support thick.
+    pub fill: bool,
+    pub solid: std::sync::Arc<crate::geometry::MeshSolid>,
+    /// The cross-section at y = `slice_y` (2D cases only).
+    pub section: Option<std::sync::Arc<crate::geometry::Section>>,
+}
+
+impl PartialEq for MeshWall {
+    fn eq(&self, other: &Self) -> bool {
+        self.file == other.file
+            && self.placement == other.placement
+            && self.fill == other.fill
+            && self.solid == other.solid
+            && self.section == other.section
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -94,13 +94,26 @@ pub struct Region {
     pub carve: Option<bool>,
 }
 
-/// One wall item: exactly one of the three must be given (checked by the validator).
+/// One wall item: exactly one of the four must be given (checked by the validator).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Wall {
     pub tank: Option<Tank>,
     pub r#box: Option<SolidBox>,
     pub plane: Option<Plane>,
+    pub mesh: Option<Mesh>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mesh {
+    pub file: String,
+    pub units: Option<String>,
+    pub scale: Option<Num>,
+    pub rotate_deg: Option<Vector>,
+    pub translate: Option<Vector>,
+    pub slice_y: Option<Num>,
+    pub fill: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]

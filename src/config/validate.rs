@@ -47,7 +47,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         .walls
         .iter()
         .enumerate()
-        .map(|(i, wall)| solid(wall, &root.key("walls").index(i), dimension))
+        .map(|(i, wall)| solid(wall, &root.key("walls").index(i), dimension, file))
         .collect::<Checked<Vec<_>>>()?;
     let no_domain = raw::Domain::default();
     let domain = domain(
@@ -158,7 +158,16 @@ pub fn bounds(
     Ok((lo, hi))
 }
 
-fn solid(raw: &raw::Wall, path: &YamlPath, dim: usize) -> Checked<model::Solid> {
+fn solid(raw: &raw::Wall, path: &YamlPath, dim: usize, file: &Path) -> Checked<model::Solid> {
+    if let Some(mesh) = &raw.mesh {
+        if raw.tank.is_some() || raw.r#box.is_some() || raw.plane.is_some() {
+            return Err(Issue::new(
+                path,
+                "expected exactly one of: tank, box, plane, mesh",
+            ));
+        }
+        return super::mesh::mesh(mesh, &path.key("mesh"), dim, file).map(model::Solid::Mesh);
+    }
     match (&raw.tank, &raw.r#box, &raw.plane) {
         (Some(tank), None, None) => {
             let (min, max) = bounds(&tank.min, &tank.max, &path.key("tank"), dim)?;
@@ -185,7 +194,7 @@ fn solid(raw: &raw::Wall, path: &YamlPath, dim: usize) -> Checked<model::Solid> 
         }
         _ => Err(Issue::new(
             path,
-            "expected exactly one of: tank, box, plane",
+            "expected exactly one of: tank, box, plane, mesh",
         )),
     }
 }

@@ -2,9 +2,13 @@
 //! The gradient of the distance is the unit normal pointing into the fluid, so the closest
 //! surface point of x is x − s(x) n̂(x); outside a box corner it is the corner itself, which
 //! makes virtual markers of corner wall particles reflect through the corner (DESIGN §2).
+//! Meshes answer the same question through [`MeshSolid`] (3D) and [`Section`] (2D).
 
+use super::{MeshSolid, Section};
 use crate::config::model::Solid;
+use crate::particles::NO_SIDE;
 use crate::Vector;
+use std::sync::Arc;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Shape<const D: usize> {
@@ -14,6 +18,10 @@ pub enum Shape<const D: usize> {
     Box { lo: Vector<D>, hi: Vector<D> },
     /// Solid half-space {x : (x − point)·normal < 0}; `normal` is a unit vector into the fluid.
     Plane { point: Vector<D>, normal: Vector<D> },
+    /// A closed triangle mesh (3D cases).
+    Mesh(Arc<MeshSolid>),
+    /// A mesh's cross-section at y = y₀ (2D cases, coordinates x, z).
+    Section(Arc<Section>),
 }
 
 /// Signed distance of x to the box [lo, hi] (negative inside) and its gradient.
@@ -73,18 +81,38 @@ impl<const D: usize> Shape<D> {
                 point: v(point),
                 normal: v(normal).normalize(),
             },
+            Solid::Mesh(wall) => match &wall.section {
+                Some(section) if D == 2 => Shape::Section(section.clone()),
+                _ => Shape::Mesh(wall.solid.clone()),
+            },
         }
     }
 
     /// (signed distance, unit normal into the fluid) at x.
     pub fn distance(&self, x: &Vector<D>) -> (f64, Vector<D>) {
+        let (s, n, _) = self.distance_side(x);
+        (s, n)
+    }
+
+    /// (signed distance, unit normal into the fluid, side tag) at x; the side tag is the
+    /// closest mesh face or section segment, [`NO_SIDE`] for analytic solids.
+    pub fn distance_side(&self, x: &Vector<D>) -> (f64, Vector<D>, u32) {
+        let analytic = |(s, n): (f64, Vector<D>)| (s, n, NO_SIDE);
         match self {
             Shape::Tank { lo, hi } => {
                 let (s, g) = box_distance(x, lo, hi);
-                (-s, -g)
+                (-s, -g, NO_SIDE)
             }
-            Shape::Box { lo, hi } => box_distance(x, lo, hi),
-            Shape::Plane { point, normal } => ((x - point).dot(normal), *normal),
+            Shape::Box { lo, hi } => analytic(box_distance(x, lo, hi)),
+            Shape::Plane { point, normal } => analytic(((x - point).dot(normal), *normal)),
+            Shape::Mesh(mesh) => {
+                let (s, n, face) = mesh.distance_face([x[0], x[1], x[2]]);
+                (s, Vector::<D>::from_iterator(n), face as u32)
+            }
+            Shape::Section(section) => {
+                let (s, n, segment) = section.distance_segment([x[0], x[1]]);
+                (s, Vector::<D>::from_iterator(n), segment as u32)
+            }
         }
     }
 }
@@ -93,29 +121,40 @@ impl<const D: usize> Shape<D> {
 #[derive(Debug, Clone, Default)]
 pub struct Solids<const D: usize> {
     pub shapes: Vec<Shape<D>>,
+    /// Per shape: filled with wall particles (PMS bodies) rather than a shell.
+    pub filled: Vec<bool>,
 }
 
 impl<const D: usize> Solids<D> {
     pub fn from_config(walls: &[Solid]) -> Self {
         Solids {
             shapes: walls.iter().map(Shape::from_config).collect(),
+            filled: walls
+                .iter()
+                .map(|w| matches!(w, Solid::Mesh(m) if m.fill))
+                .collect(),
         }
     }
 
-    /// Signed distance to the union (min over shapes), its normal, and the index of the shape.
-    /// None when there are no solids.
-    pub fn distance(&self, x: &Vector<D>) -> Option<(f64, Vector<D>, usize)> {
+    /// Like [`Solids::distance`], with the side tag of the closest shape.
+    pub fn distance_side(&self, x: &Vector<D>) -> Option<(f64, Vector<D>, usize, u32)> {
         self.shapes
             .iter()
             .enumerate()
             .map(|(k, s)| {
-                let (d, n) = s.distance(x);
-                (d, n, k)
+                let (d, n, side) = s.distance_side(x);
+                (d, n, k, side)
             })
             .fold(None, |best, c| match best {
                 Some(b) if b.0 <= c.0 => Some(b),
                 _ => Some(c),
             })
+    }
+
+    /// Signed distance to the union (min over shapes), its normal, and the index of the shape.
+    /// None when there are no solids.
+    pub fn distance(&self, x: &Vector<D>) -> Option<(f64, Vector<D>, usize)> {
+        self.distance_side(x).map(|(d, n, k, _)| (d, n, k))
     }
 }
 

@@ -94,7 +94,14 @@ pub struct WallSet<const D: usize> {
     /// f_v at the marker of the last step (ν∇²u + g and the impact term, DESIGN §2): the
     /// Neumann jump is p_w − p_v = −2dρ₀ f_v·n̂ (eq. 16).
     pub f_marker: Vec<Vector<D>>,
+    /// Side tag: the mesh face (3D) or section segment (2D) closest to the particle, which
+    /// tells the two sides of a plate thinner than the kernel support apart; [`NO_SIDE`] for
+    /// analytic solids.
+    pub side: Vec<u32>,
 }
+
+/// The side tag of wall particles of analytic solids.
+pub const NO_SIDE: u32 = u32::MAX;
 
 impl<const D: usize> WallSet<D> {
     pub fn len(&self) -> usize {
@@ -106,6 +113,19 @@ impl<const D: usize> WallSet<D> {
     }
 
     pub fn push(&mut self, pos: Vector<D>, normal: Vector<D>, dist: f64, solid: u16) {
+        self.push_with_side(pos, normal, dist, solid, NO_SIDE);
+    }
+
+    /// A wall particle with its side tag (the closest mesh face or section segment).
+    pub fn push_with_side(
+        &mut self,
+        pos: Vector<D>,
+        normal: Vector<D>,
+        dist: f64,
+        solid: u16,
+        side: u32,
+    ) {
+        self.side.push(side);
         self.solid.push(solid);
         self.f_marker.push(Vector::<D>::zeros());
         self.pos.push(pos);
@@ -140,6 +160,7 @@ impl<const D: usize> WallSet<D> {
                     "solid",
                     &self.solid.iter().map(|&s| s as u32).collect::<Vec<_>>(),
                 ),
+                Field::ids("side", &self.side),
             ],
         }
     }

@@ -6,6 +6,7 @@
 use crate::config::model::Case;
 use crate::geometry::Solids;
 use crate::particles::{FluidSet, WallSet};
+use crate::voxelize::{self, Lattice};
 use crate::Vector;
 use std::collections::HashSet;
 
@@ -24,54 +25,6 @@ pub struct SetupReport {
     /// Region lattice points dropped because they lie within d₀/2 of a solid (staircase gaps)
     /// or, for carving regions, inside one.
     pub dropped: usize,
-}
-
-/// The lattice: points o + (i + ½) d₀, o = the first region's lower corner.
-struct Lattice<const D: usize> {
-    origin: Vector<D>,
-    d0: f64,
-}
-
-impl<const D: usize> Lattice<D> {
-    fn index_range(&self, lo: f64, hi: f64, axis: usize) -> std::ops::Range<i64> {
-        // Points whose cell [x − d₀/2, x + d₀/2] lies in [lo, hi], with a rounding tolerance.
-        let eps = 1e-9;
-        let a = ((lo - self.origin[axis]) / self.d0 - eps).ceil() as i64;
-        let b = ((hi - self.origin[axis]) / self.d0 + eps).floor() as i64;
-        a..b.max(a)
-    }
-
-    fn point(&self, idx: &[i64; 3]) -> Vector<D> {
-        Vector::<D>::from_fn(|k, _| self.origin[k] + (idx[k] as f64 + 0.5) * self.d0)
-    }
-
-    /// Every lattice index in the box [lo, hi], in lexicographic order (last axis fastest).
-    fn points_in(&self, lo: &Vector<D>, hi: &Vector<D>) -> Vec<[i64; 3]> {
-        let ranges: Vec<_> = (0..D).map(|k| self.index_range(lo[k], hi[k], k)).collect();
-        let mut out = Vec::new();
-        if ranges.iter().any(|r| r.is_empty()) {
-            return out;
-        }
-        let mut idx = [0i64; 3];
-        for k in 0..D {
-            idx[k] = ranges[k].start;
-        }
-        loop {
-            out.push(idx);
-            let mut k = D;
-            loop {
-                if k == 0 {
-                    return out;
-                }
-                k -= 1;
-                idx[k] += 1;
-                if idx[k] < ranges[k].end {
-                    break;
-                }
-                idx[k] = ranges[k].start;
-            }
-        }
-    }
 }
 
 /// Build the initial particle sets of a case.
@@ -137,24 +90,15 @@ pub fn build<const D: usize>(
         return Err(err("fluid.regions: no fluid particle lies in the regions clear of the walls; check the region boxes against resolution.d0".into()));
     }
     // Walls on the lattice over the domain padded by one support on non-periodic axes.
-    let mut walls = WallSet::<D>::default();
-    if !solids.shapes.is_empty() {
-        let mut lo = dlo;
-        let mut hi = dhi;
-        for k in 0..D {
-            if !case.domain.periodic.contains(&k) {
-                lo[k] -= support;
-                hi[k] += support;
-            }
-        }
-        for idx in lattice.points_in(&lo, &hi) {
-            let x = lattice.point(&idx);
-            let (s, n, k) = solids.distance(&x).expect("solids are not empty");
-            if s < 0.0 && -s < support {
-                walls.push(x, n, -s, k as u16);
-            }
+    let mut lo = dlo;
+    let mut hi = dhi;
+    for k in 0..D {
+        if !case.domain.periodic.contains(&k) {
+            lo[k] -= support;
+            hi[k] += support;
         }
     }
+    let walls: WallSet<D> = voxelize::walls(&solids, &lattice, &lo, &hi, support);
     report.fluid = fluid.len();
     report.walls = walls.len();
     Ok((fluid, walls, report))

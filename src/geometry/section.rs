@@ -1,0 +1,123 @@
+//! A 3D mesh sliced by the plane y = y₀ into its cross-section in the x–z plane (DESIGN §2:
+//! a 2D case lives in x–z), as oriented segments with outward normals, and the 2D signed
+//! distance to it: closest point over the segments, inside by crossing parity of a ray along
+//! +x with half-open vertex rules (Shimrat 1962 / PNPOLY), so lattice points level with a
+//! polygon vertex are counted once.
+
+use super::mesh::MeshSolid;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segment {
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    /// Outward unit normal (x, z), from the cut face's normal.
+    pub normal: [f64; 2],
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    pub y: f64,
+    pub segments: Vec<Segment>,
+}
+
+impl Section {
+    /// Slices a checked mesh; `None` when the plane misses it. A vertex on the plane counts
+    /// as on the +y side, so the cut of a closed mesh is a set of closed polygons.
+    pub fn slice(solid: &MeshSolid, y: f64) -> Option<Self> {
+        let mesh = &solid.mesh;
+        let mut segments = Vec::new();
+        for (fi, f) in mesh.faces.iter().enumerate() {
+            let p = f.map(|i| mesh.vertices[i as usize]);
+            let above = p.map(|v| v[1] >= y);
+            let mut cut = Vec::with_capacity(2);
+            for k in 0..3 {
+                let (u, w) = (p[k], p[(k + 1) % 3]);
+                if above[k] != above[(k + 1) % 3] {
+                    let t = (y - u[1]) / (w[1] - u[1]);
+                    cut.push([u[0] + t * (w[0] - u[0]), u[2] + t * (w[2] - u[2])]);
+                }
+            }
+            let n3 = solid.face_normal(fi);
+            let len = n3[0].hypot(n3[2]);
+            if cut.len() != 2 || len < 1e-12 {
+                continue;
+            }
+            let normal = [n3[0] / len, n3[2] / len];
+            let (a, b) = (cut[0], cut[1]);
+            if (b[0] - a[0]).hypot(b[1] - a[1]) > 0.0 {
+                segments.push(Segment { a, b, normal });
+            }
+        }
+        (!segments.is_empty()).then_some(Section { y, segments })
+    }
+
+    /// Crossing parity of the ray from x along +x.
+    pub fn contains(&self, x: [f64; 2]) -> bool {
+        let mut inside = false;
+        for s in &self.segments {
+            let (a, b) = (s.a, s.b);
+            if (a[1] > x[1]) != (b[1] > x[1]) {
+                let t = (x[1] - a[1]) / (b[1] - a[1]);
+                if a[0] + t * (b[0] - a[0]) > x[0] {
+                    inside = !inside;
+                }
+            }
+        }
+        inside
+    }
+
+    /// (signed distance, unit normal into the fluid, closest segment) at x; negative inside.
+    pub fn distance_segment(&self, x: [f64; 2]) -> (f64, [f64; 2], usize) {
+        let mut best = (f64::INFINITY, [0.0; 2], 0usize, false);
+        for (i, s) in self.segments.iter().enumerate() {
+            let d = [s.b[0] - s.a[0], s.b[1] - s.a[1]];
+            let t = ((x[0] - s.a[0]) * d[0] + (x[1] - s.a[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]);
+            let interior = t > 0.0 && t < 1.0;
+            let t = t.clamp(0.0, 1.0);
+            let c = [s.a[0] + t * d[0], s.a[1] + t * d[1]];
+            let dist = (x[0] - c[0]).hypot(x[1] - c[1]);
+            if dist < best.0 {
+                best = (dist, c, i, interior);
+            }
+        }
+        let (dist, c, i, interior) = best;
+        let inside = self.contains(x);
+        let s = if inside { -dist } else { dist };
+        let n = if interior || dist <= 1e-12 * (1.0 + c[0].hypot(c[1])) {
+            self.segments[i].normal
+        } else {
+            let sign = if inside { -1.0 } else { 1.0 };
+            [sign * (x[0] - c[0]) / dist, sign * (x[1] - c[1]) / dist]
+        };
+        (s, n, i)
+    }
+
+    /// Enclosed area by the shoelace formula over the oriented segments.
+    pub fn area(&self) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| {
+                // Orient each segment counter-clockwise: outward normal on its right.
+                let d = [s.b[0] - s.a[0], s.b[1] - s.a[1]];
+                let right = [d[1], -d[0]];
+                let sign = (right[0] * s.normal[0] + right[1] * s.normal[1]).signum();
+                sign * 0.5 * (s.a[0] * s.b[1] - s.b[0] * s.a[1])
+            })
+            .sum()
+    }
+
+    /// Bounding box (x, z) of the section.
+    pub fn bounds(&self) -> ([f64; 2], [f64; 2]) {
+        let mut lo = [f64::MAX; 2];
+        let mut hi = [f64::MIN; 2];
+        for s in &self.segments {
+            for p in [s.a, s.b] {
+                for k in 0..2 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                }
+            }
+        }
+        (lo, hi)
+    }
+}
