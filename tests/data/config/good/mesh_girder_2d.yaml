@@ -1,0 +1,18 @@
+version: 1
+case: mesh_girder_2d
+dimension: 2
+fluid:
+  regions:
+    - min: [0.0, 0.0]
+      max: [1.0, 0.2]
+walls:
+  - tank: { min: [0.0, 0.0], max: [1.0, 0.5] }
+  - mesh:
+      file: ../../../../geometry/girder_trapezoid_model.stl
+      units: m
+      translate: [0.5, 0.0, 0.25]
+      slice_y: 0.0
+resolution:
+  d0: 0.005
+simulate:
+  end_time: 1.0

@@ -1,0 +1,161 @@
+//! Mesh walls through the case file: 2D sections and 3D meshes in a scene, the real-size
+//! girder's mass properties against a fine particle sum, and reflection of markers through
+//! re-entrant edges.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use washout::config::load_case;
+use washout::config::model::Solid;
+use washout::geometry::{generate, mass, MeshSolid, Placement, Shape};
+use washout::particles::NO_SIDE;
+use washout::voxelize::{self, Lattice};
+use washout::{scenario, Vector};
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/config/good")
+        .join(name)
+}
+
+#[test]
+fn a_2d_case_slices_the_girder_and_builds_its_shell() {
+    let case = load_case(&fixture("mesh_girder_2d.yaml"), &[]).expect("loads");
+    let Solid::Mesh(wall) = &case.walls[1] else {
+        panic!("expected a mesh wall")
+    };
+    let section = wall.section.as_ref().expect("a 2D case slices the mesh");
+    // Upside-down trapezoid: (0.10 + 0.06)/2 × 0.05 m².
+    assert!(
+        (section.area() - 0.004).abs() < 1e-9,
+        "area {}",
+        section.area()
+    );
+    let support = 3.0 * case.resolution.d0;
+    let (fluid, walls, report) = scenario::build::<2>(&case, support).expect("builds");
+    let girder: Vec<usize> = (0..walls.len()).filter(|&w| walls.solid[w] == 1).collect();
+    assert!(!girder.is_empty() && fluid.len() == report.fluid);
+    for &w in &girder {
+        assert_ne!(walls.side[w], NO_SIDE);
+        assert!(walls.dist[w] > 0.0 && walls.dist[w] < support);
+        let x = walls.pos[w];
+        assert!(
+            section.contains([x[0], x[1]]),
+            "girder wall {w} outside the section"
+        );
+    }
+    // Filled 2D voxel area at d₀ = L/40 (L = 0.10 m width) within 1 %.
+    let d0 = 0.10 / 40.0;
+    let shape = Shape::<2>::Section(section.clone());
+    let (lo, hi) = section.bounds();
+    let lo = Vector::<2>::new(lo[0] - 0.01, lo[1] - 0.01);
+    let hi = Vector::<2>::new(hi[0] + 0.01, hi[1] + 0.01);
+    let lattice = Lattice {
+        origin: lo + Vector::<2>::new(0.3, 0.7) * d0,
+        d0,
+    };
+    let n = voxelize::filled(&shape, &lattice, &lo, &hi).len();
+    let err = (n as f64 * d0 * d0 - 0.004).abs() / 0.004;
+    println!("2D trapezoid section: area error {:.3} %", 100.0 * err);
+    assert!(err < 0.01, "area error {err}");
+}
+
+#[test]
+fn a_3d_case_places_the_mm_girder_and_builds_its_shell() {
+    let case = load_case(&fixture("mesh_girder_3d.yaml"), &[]).expect("loads");
+    let Solid::Mesh(wall) = &case.walls[1] else {
+        panic!("expected a mesh wall")
+    };
+    // 8.6 m wide in mm × 0.001 (units) × 0.01 (scale) = 0.086 m, centred at x = 0.15.
+    assert!((wall.solid.hi[0] - wall.solid.lo[0] - 0.086).abs() < 1e-9);
+    assert!(((wall.solid.hi[0] + wall.solid.lo[0]) / 2.0 - 0.15).abs() < 1e-9);
+    assert!(wall.solid.warnings.is_empty(), "{:?}", wall.solid.warnings);
+    let (_, walls, _) = scenario::build::<3>(&case, 3.0 * case.resolution.d0).expect("builds");
+    assert!((0..walls.len()).any(|w| walls.solid[w] == 1));
+}
+
+/// Tolerance 0.5 % (the issue's) between the divergence-theorem mass properties and a sum
+/// over lattice cells at d₀ = 4 cm (5 across the thinnest part, the 0.20 m web). The girder is
+/// turned 17° about y so that no thin plate lies along the lattice: an aligned 0.22 m slab
+/// counts a whole number of layers (9 at d₀ = 2.5 cm, +2.3 %), a bias of the lattice, not of
+/// either computation (measured: +1.18 % on the mass aligned, 0.05 % turned).
+#[test]
+fn real_girder_mass_properties_match_a_fine_particle_sum() {
+    let mut mesh = generate::girder_real_segment();
+    Placement {
+        rotate_deg: [0.0, 17.0, 0.0],
+        translate: [1.0, 2.0, 3.0],
+        ..Default::default()
+    }
+    .apply(&mut mesh.vertices);
+    let solid = MeshSolid::from_mesh(mesh, Path::new("real.stl"), "m").expect("valid");
+    let density = 2500.0;
+    let exact = solid.mass_properties(density);
+    let d0 = 0.04;
+    let lo = Vector::<3>::from_iterator(solid.lo.iter().map(|c| c - d0));
+    let hi = Vector::<3>::from_iterator(solid.hi.iter().map(|c| c + d0));
+    let lattice = Lattice {
+        origin: lo + Vector::<3>::new(0.37, 0.11, 0.23) * d0,
+        d0,
+    };
+    let shape = Shape::<3>::Mesh(Arc::new(solid));
+    let points: Vec<[f64; 3]> = voxelize::filled(&shape, &lattice, &lo, &hi)
+        .iter()
+        .map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let sum = mass::point_mass_properties(&points, d0, density);
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    println!(
+        "mass: mesh {:.6e} kg, particles {:.6e} kg",
+        exact.mass, sum.mass
+    );
+    assert!(
+        rel(sum.mass, exact.mass) < 0.005,
+        "mass {} vs {}",
+        sum.mass,
+        exact.mass
+    );
+    let size = 12.2;
+    for k in 0..3 {
+        assert!(
+            (sum.centre[k] - exact.centre[k]).abs() < 0.005 * size,
+            "centre {k}"
+        );
+    }
+    let scale = exact
+        .inertia
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    for a in 0..3 {
+        for b in 0..3 {
+            let (s, e) = (sum.inertia[a][b], exact.inertia[a][b]);
+            println!("I[{a}][{b}]: mesh {e:.6e}, particles {s:.6e}");
+            assert!(
+                (s - e).abs() < 0.005 * scale,
+                "inertia [{a}][{b}] {s} vs {e}"
+            );
+        }
+    }
+}
+
+/// At the re-entrant edge where a web meets the slab underside (web face x = −1.15 m, slab
+/// underside z = 1.38 m), wall particles inside the slab above the web's face have the edge
+/// itself as their closest surface point; their markers are the point reflection through it,
+/// x_v = 2c − x, in the fluid's corner (within 1e-9 m: f64 projections).
+#[test]
+fn markers_of_particles_at_a_reentrant_edge_reflect_through_the_edge() {
+    let solid = MeshSolid::from_mesh(generate::girder_real_segment(), Path::new("r.stl"), "m")
+        .expect("valid");
+    let edge = [-1.15, 1.38];
+    for (a, b) in [(0.01, 0.03), (0.03, 0.01), (0.04, 0.04), (0.05, 0.02)] {
+        let x = [edge[0] + a, 0.7, edge[1] + b];
+        let (s, n, _) = solid.distance_face(x);
+        let d = f64::hypot(a, b);
+        assert!((s + d).abs() < 1e-12, "s {s}, expected {}", -d);
+        let marker: Vec<f64> = (0..3).map(|k| x[k] + 2.0 * d * n[k]).collect();
+        assert!((marker[0] - (edge[0] - a)).abs() < 1e-9, "{marker:?}");
+        assert!((marker[1] - 0.7).abs() < 1e-9, "{marker:?}");
+        assert!((marker[2] - (edge[1] - b)).abs() < 1e-9, "{marker:?}");
+        assert!(solid.distance_face([marker[0], marker[1], marker[2]]).0 > 0.0);
+    }
+}
