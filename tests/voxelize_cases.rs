@@ -159,3 +159,87 @@ fn markers_of_particles_at_a_reentrant_edge_reflect_through_the_edge() {
         assert!(solid.distance_face([marker[0], marker[1], marker[2]]).0 > 0.0);
     }
 }
+
+/// A plate 2 d₀ thick (the kernel support is 3 d₀) with water on both sides: after the side
+/// rule no fluid particle pairs with a wall particle of the other side, and no marker reads
+/// fluid of the other side; without it such pairs exist (so the test can fail).
+#[test]
+fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
+    use washout::config::model::MeshWall;
+    use washout::isph::{Neighborhood, Params};
+    let mut case = load_case(&fixture("mesh_girder_2d.yaml"), &[]).expect("loads");
+    let (top, bottom) = (0.31, 0.30);
+    let plate = generate::cuboid([0.3, -0.05, bottom], [0.7, 0.05, top]);
+    let solid = Arc::new(MeshSolid::from_mesh(plate, Path::new("plate.stl"), "m").expect("valid"));
+    let section = washout::geometry::Section::slice(&solid, 0.0).expect("cut");
+    case.walls[1] = Solid::Mesh(MeshWall {
+        file: "plate.stl".into(),
+        placement: Placement::default(),
+        fill: false,
+        solid,
+        section: Some(Arc::new(section)),
+    });
+    case.fluid.regions[0].max[1] = 0.45;
+    case.fluid.regions[0].carve = true;
+    let par = Params::<2>::from_case(&case);
+    let (fluid, walls, _) = scenario::build::<2>(&case, par.radius).expect("builds");
+    let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
+    let side_of = |z: f64| {
+        if z > top {
+            1
+        } else if z < bottom {
+            -1
+        } else {
+            0
+        }
+    };
+    // The side a plate wall particle serves: the face of its normal (ends excluded).
+    let serves = |w: usize| {
+        let n = walls.normal[w];
+        if n[1].abs() > 0.99 {
+            n[1].signum() as i32
+        } else {
+            0
+        }
+    };
+    let plate_walls: Vec<usize> = (0..walls.len()).filter(|&w| walls.solid[w] == 1).collect();
+    assert!(
+        plate_walls.iter().any(|&w| serves(w) == 1) && plate_walls.iter().any(|&w| serves(w) == -1)
+    );
+    let crossing = |list: &washout::neighbors::NeighborList| {
+        let mut n = 0;
+        for f in 0..fluid.len() {
+            let sf = side_of(fluid.pos[f][1]);
+            for &j in list.of(f) {
+                let Some(w) = (j as usize).checked_sub(fluid.len()) else {
+                    continue;
+                };
+                if walls.solid[w] == 1 && serves(w) != 0 && sf != 0 && serves(w) != sf {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    let mut marker_crossing = 0;
+    for &w in &plate_walls {
+        for &j in nb.walls.of(w) {
+            let j = j as usize;
+            if j < fluid.len() && serves(w) != 0 && side_of(fluid.pos[j][1]) == -serves(w) {
+                marker_crossing += 1;
+            }
+        }
+    }
+    let unfiltered = washout::neighbors::build(&fluid.pos, &nb.all_pos, par.radius, &par.periodic);
+    println!(
+        "fluid-wall pairs across the plate: {} unfiltered, {} filtered",
+        crossing(&unfiltered),
+        crossing(&nb.fluid)
+    );
+    assert!(
+        crossing(&unfiltered) > 0,
+        "the set-up must have pairs across the plate"
+    );
+    assert_eq!(crossing(&nb.fluid), 0);
+    assert_eq!(marker_crossing, 0);
+}

@@ -44,6 +44,21 @@ impl NeighborList {
     pub fn total_pairs(&self) -> usize {
         self.indices.len()
     }
+
+    /// The list without the pairs (query i, source j) for which `keep(i, j)` is false.
+    pub fn retain(&self, keep: impl Fn(usize, u32) -> bool) -> NeighborList {
+        let mut out = NeighborList {
+            offsets: Vec::with_capacity(self.offsets.len()),
+            indices: Vec::with_capacity(self.indices.len()),
+        };
+        out.offsets.push(0);
+        for i in 0..self.len() {
+            out.indices
+                .extend(self.of(i).iter().copied().filter(|&j| keep(i, j)));
+            out.offsets.push(out.indices.len());
+        }
+        out
+    }
 }
 
 /// For every query, every source `s` with `|periodic.displacement(q, s)| <= radius`
