@@ -2,19 +2,29 @@
 
 use crate::cli::{Cli, Command};
 use crate::config::{self, model::Case, ConfigError};
-use crate::stages::{self, simulate};
+use crate::stages::{self, simulate, voxelize};
 use anyhow::Context;
 use std::path::Path;
 
 /// Exit code of an error: 2 invalid input, 3 numerical blow-up, 4 output I/O, 1 otherwise.
 pub fn exit_code(e: &anyhow::Error) -> i32 {
+    use crate::stages::voxelize::VoxelizeError;
     if e.downcast_ref::<ConfigError>().is_some()
         || e.downcast_ref::<crate::scenario::SetupError>().is_some()
+        || matches!(
+            e.downcast_ref::<VoxelizeError>(),
+            Some(VoxelizeError::Setup(_))
+        )
     {
         2
     } else if e.downcast_ref::<crate::isph::BlowUpError>().is_some() {
         3
-    } else if e.downcast_ref::<crate::io::IoError>().is_some() {
+    } else if e.downcast_ref::<crate::io::IoError>().is_some()
+        || matches!(
+            e.downcast_ref::<VoxelizeError>(),
+            Some(VoxelizeError::Io(_))
+        )
+    {
         4
     } else {
         1
@@ -43,6 +53,54 @@ fn is_case_file(path: &Path) -> bool {
         .unwrap_or(false)
 }
 
+/// Whether a stage must run: not when its last complete run had the same input hash (unless
+/// forced); when it must, its completion mark is removed first.
+fn begin_stage(name: &str, dir: &Path, hash: u64, cli: &Cli, force: bool) -> anyhow::Result<bool> {
+    if !force && stages::recorded_hash(dir) == Some(hash) {
+        if !cli.quiet {
+            println!(
+                "{name}: {} is up to date (inputs unchanged), skipped",
+                dir.display()
+            );
+        }
+        return Ok(false);
+    }
+    stages::mark_started(dir).map_err(|source| crate::io::IoError::Write {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    Ok(true)
+}
+
+fn voxelize_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
+    let dir = stages::stage_dir(out, &case.name, "voxelize");
+    let hash = stages::fnv1a(format!("{case:?}{}", env!("CARGO_PKG_VERSION")).as_bytes());
+    if !begin_stage("voxelize", &dir, hash, cli, force)? {
+        return Ok(());
+    }
+    let s = match case.dimension {
+        2 => voxelize::run::<2>(case, &dir)?,
+        _ => voxelize::run::<3>(case, &dir)?,
+    };
+    let run = serde_json::json!({"fluid_particles": s.fluid, "wall_particles": s.walls,
+        "seconds": s.seconds, "warnings": s.warnings.len()});
+    stages::mark_complete(&dir, hash, run)?;
+    if !cli.quiet {
+        println!(
+            "voxelize: {} fluid + {} wall particles in {:.2} s, {} warnings, in {}",
+            s.fluid,
+            s.walls,
+            s.seconds,
+            s.warnings.len(),
+            dir.display()
+        );
+        for w in &s.warnings {
+            println!("  warning: {w}");
+        }
+    }
+    Ok(())
+}
+
 fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
     let dir = stages::stage_dir(out, &case.name, "simulate");
     // Results are identical only for a fixed thread count, so it is an input of the stage.
@@ -54,19 +112,9 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Re
         )
         .as_bytes(),
     );
-    if !force && stages::recorded_hash(&dir) == Some(hash) {
-        if !cli.quiet {
-            println!(
-                "simulate: {} is up to date (inputs unchanged), skipped",
-                dir.display()
-            );
-        }
+    if !begin_stage("simulate", &dir, hash, cli, force)? {
         return Ok(());
     }
-    stages::mark_started(&dir).map_err(|source| crate::io::IoError::Write {
-        path: dir.clone(),
-        source,
-    })?;
     let opt = simulate::Options {
         progress: !cli.quiet,
         verbose: cli.verbose,
@@ -110,12 +158,19 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             let case = config::load_case(&pipeline.case, &overrides)?;
             for stage in &pipeline.stages {
                 match stage {
+                    config::model::StageName::Voxelize => {
+                        voxelize_stage(&case, &cli.out, &cli, false)?
+                    }
                     config::model::StageName::Simulate => {
                         simulate_stage(&case, &cli.out, &cli, false)?
                     }
                 }
             }
             Ok(())
+        }
+        Command::Voxelize { file } => {
+            let case = config::load_case(file, &overrides)?;
+            voxelize_stage(&case, &cli.out, &cli, true)
         }
         Command::Simulate { file } => {
             let case = config::load_case(file, &overrides)?;

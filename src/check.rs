@@ -46,6 +46,13 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
         sim.setup.dropped,
         case.simulate.end_time
     );
+    let (advice, warnings) = crate::voxelize::advice::advice(case);
+    for line in advice {
+        out.push_str(&format!("\n  {line}"));
+    }
+    for w in warnings {
+        out.push_str(&format!("\n  warning: {w}"));
+    }
     let column = (hi - lo + par.d0) / par.d0;
     if column < 10.0 {
         out.push_str(&format!(

@@ -1,4 +1,4 @@
-//! Command line (clap): `washout run|simulate|check|calibrate|bench` with global `--out`,
+//! Command line (clap): `washout run|voxelize|simulate|check|calibrate|bench` with global `--out`,
 //! `--threads`, `--set PATH=VALUE`, `-v/-q`.
 
 use clap::{Parser, Subcommand};
@@ -37,6 +37,8 @@ pub enum Command {
         #[arg(default_value = "pipeline.yaml")]
         file: PathBuf,
     },
+    /// Run the voxelize stage of one case file: wall particles, markers, surfaces, summary.
+    Voxelize { file: PathBuf },
     /// Run the simulate stage of one case file.
     Simulate { file: PathBuf },
     /// Validate a pipeline or case file and print what it will cost, without running it.

@@ -19,6 +19,7 @@ pub struct Pipeline {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StageName {
+    Voxelize,
     Simulate,
 }
 

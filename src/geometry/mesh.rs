@@ -14,7 +14,7 @@ use super::stl::{self, RawMesh};
 use super::transform::Placement;
 use super::MeshError;
 use parry3d_f64::math::Vector as V3;
-use parry3d_f64::query::PointQueryWithLocation;
+use parry3d_f64::query::{PointQueryWithLocation, Ray, RayCast};
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -39,13 +39,23 @@ pub struct MeshSolid {
     vertex_normal: Vec<V3>,
 }
 
+/// Prints the file, the face count and a hash of the placed vertices, so that a stage's input
+/// hash (built from the Debug text of the case) changes when the mesh file does.
 impl std::fmt::Debug for MeshSolid {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let bytes: Vec<u8> = self
+            .mesh
+            .vertices
+            .iter()
+            .flatten()
+            .flat_map(|c| c.to_le_bytes())
+            .collect();
         write!(
             f,
-            "MeshSolid({}, {} faces)",
+            "MeshSolid({}, {} faces, {:016x})",
             self.source.display(),
-            self.mesh.faces.len()
+            self.mesh.faces.len(),
+            crate::stages::fnv1a(&bytes)
         )
     }
 }
@@ -167,6 +177,24 @@ impl MeshSolid {
             r / dist
         };
         (s, [n.x, n.y, n.z], face)
+    }
+
+    /// Thinnest part: the shortest distance from a face's centroid, inwards along its normal,
+    /// to the opposite surface, over all faces (a web's or a plate's thickness).
+    pub fn thinnest(&self) -> f64 {
+        let size = super::checks::extent(&self.mesh);
+        self.mesh
+            .faces
+            .iter()
+            .enumerate()
+            .filter_map(|(fi, f)| {
+                let [a, b, c] = f.map(|i| v3(self.mesh.vertices[i as usize]));
+                let inward = -self.face_normal[fi];
+                let start = (a + b + c) / 3.0 + inward * (1e-9 * size);
+                let ray = Ray::new(start, inward);
+                self.trimesh.cast_local_ray(&ray, 2.0 * size, false)
+            })
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// Outward unit normal of a face.

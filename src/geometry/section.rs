@@ -92,6 +92,30 @@ impl Section {
         (s, n, i)
     }
 
+    /// Thinnest part: the shortest distance from a segment's midpoint, inwards along its
+    /// normal, to another segment.
+    pub fn thinnest(&self) -> f64 {
+        let mut best = f64::INFINITY;
+        for (i, s) in self.segments.iter().enumerate() {
+            let m = [(s.a[0] + s.b[0]) / 2.0, (s.a[1] + s.b[1]) / 2.0];
+            let dir = [-s.normal[0], -s.normal[1]];
+            for (j, o) in self.segments.iter().enumerate() {
+                let e = [o.b[0] - o.a[0], o.b[1] - o.a[1]];
+                let den = dir[0] * e[1] - dir[1] * e[0];
+                if i == j || den.abs() < 1e-15 {
+                    continue;
+                }
+                let w = [o.a[0] - m[0], o.a[1] - m[1]];
+                let t = (w[0] * e[1] - w[1] * e[0]) / den;
+                let u = (w[0] * dir[1] - w[1] * dir[0]) / den;
+                if t > 0.0 && (0.0..=1.0).contains(&u) {
+                    best = best.min(t);
+                }
+            }
+        }
+        best
+    }
+
     /// Enclosed area by the shoelace formula over the oriented segments.
     pub fn area(&self) -> f64 {
         self.segments

@@ -4,7 +4,9 @@
 
 pub mod atomic;
 pub mod csv;
+pub mod particles_file;
 pub mod pvd;
+pub mod vtp;
 pub mod vtu;
 
 #[cfg(test)]
@@ -13,4 +15,5 @@ mod test_dir;
 pub use atomic::{write_atomic, write_atomic_with, IoError};
 pub use csv::{read_csv, CsvTable};
 pub use pvd::{read_pvd, PvdCollection};
+pub use vtp::write_vtp;
 pub use vtu::{read_vtu, write_vtu};

@@ -27,6 +27,21 @@ pub struct SetupReport {
     pub dropped: usize,
 }
 
+/// The case lattice: spacing d₀, origin at the first region's lower corner (or the domain's).
+pub fn lattice<const D: usize>(case: &Case) -> Lattice<D> {
+    let v = |c: &[f64]| Vector::<D>::from_iterator(c.iter().copied());
+    let origin = case
+        .fluid
+        .regions
+        .first()
+        .map(|r| v(&r.min))
+        .unwrap_or_else(|| v(&case.domain.min));
+    Lattice {
+        origin,
+        d0: case.resolution.d0,
+    }
+}
+
 /// Build the initial particle sets of a case.
 pub fn build<const D: usize>(
     case: &Case,
@@ -38,13 +53,8 @@ pub fn build<const D: usize>(
     };
     let v = |c: &[f64]| Vector::<D>::from_iterator(c.iter().copied());
     let d0 = case.resolution.d0;
-    let origin = case
-        .fluid
-        .regions
-        .first()
-        .map(|r| v(&r.min))
-        .unwrap_or_else(|| v(&case.domain.min));
-    let lattice = Lattice { origin, d0 };
+    let lattice = lattice::<D>(case);
+    let origin = lattice.origin;
     let solids = Solids::<D>::from_config(&case.walls);
     let (dlo, dhi) = (v(&case.domain.min), v(&case.domain.max));
     for &a in &case.domain.periodic {

@@ -4,6 +4,7 @@
 //! This is the only code that knows the file names in outputs/.
 
 pub mod simulate;
+pub mod voxelize;
 
 use std::path::{Path, PathBuf};
 

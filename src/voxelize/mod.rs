@@ -6,6 +6,7 @@
 //! Points are classified in parallel and collected in lattice order, so the result does not
 //! depend on the thread count.
 
+pub mod advice;
 mod lattice;
 pub use lattice::Lattice;
 

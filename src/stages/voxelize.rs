@@ -1,0 +1,130 @@
+//! The voxelize stage: solids to wall particles with virtual markers, once. Writes under
+//! `outputs/<case>/voxelize/`: `particles.bin` (fluid and wall particles, see
+//! [`crate::io::particles_file`]), `walls.vtu` (normal, distance, solid = body id, side tag),
+//! `markers.vtu`, `surface_<k>.vtp` for each mesh solid k, and `voxelize.json` (counts per
+//! set, memory estimate, mass properties from the mesh and from the particles, every warning).
+//!
+//! The simulate stage rebuilds the same particles from the case (the construction is
+//! deterministic), so it does not read `particles.bin` yet (#4).
+
+use crate::config::model::{Case, Solid};
+use crate::geometry::{mass, Shape};
+use crate::io::{self, IoError};
+use crate::isph::Params;
+use crate::scenario::{self, SetupError};
+use crate::voxelize::{self, advice, Lattice};
+use crate::Vector;
+use serde_json::{json, Value};
+use std::path::Path;
+use std::time::Instant;
+
+/// Density of a girder for its mass properties when the case gives none [kg/m³]: reinforced
+/// concrete.
+pub const DEFAULT_DENSITY: f64 = 2500.0;
+
+#[derive(Debug, thiserror::Error)]
+pub enum VoxelizeError {
+    #[error(transparent)]
+    Setup(#[from] SetupError),
+    #[error(transparent)]
+    Io(#[from] IoError),
+}
+
+fn json_mass(m: &mass::MassProperties) -> Value {
+    json!({"volume_m3": m.volume, "mass_kg": m.mass, "centre_m": m.centre, "inertia_kg_m2": m.inertia})
+}
+
+/// Mesh vs particles for one mesh solid: the particle estimate fills the solid on the case
+/// lattice (a shell solid is not filled by the stage, so it is filled here for the comparison).
+fn mass_report<const D: usize>(case: &Case, k: usize, lattice: &Lattice<D>) -> Option<Value> {
+    let Solid::Mesh(m) = &case.walls[k] else {
+        return None;
+    };
+    let shape = Shape::<D>::from_config(&case.walls[k]);
+    let d0 = case.resolution.d0;
+    let pad = |v: &[f64]| Vector::<D>::from_fn(|i, _| v[i]);
+    let (lo, hi) = match &m.section {
+        Some(s) if D == 2 => {
+            let (lo, hi) = s.bounds();
+            (pad(&lo), pad(&hi))
+        }
+        _ => (pad(&m.solid.lo), pad(&m.solid.hi)),
+    };
+    let inside = voxelize::filled(&shape, lattice, &(lo.add_scalar(-d0)), &(hi.add_scalar(d0)));
+    if D == 2 {
+        let area = m.section.as_ref().map(|s| s.area()).unwrap_or(0.0);
+        let particles = inside.len() as f64 * d0 * d0;
+        return Some(
+            json!({"walls_index": k, "file": m.file.display().to_string(),
+            "section_area_m2": {"mesh": area, "particles": particles},
+            "relative_difference": (particles - area) / area}),
+        );
+    }
+    let exact = m.solid.mass_properties(DEFAULT_DENSITY);
+    let points: Vec<[f64; 3]> = inside.iter().map(|p| [p[0], p[1], p[2]]).collect();
+    let sum = mass::point_mass_properties(&points, d0, DEFAULT_DENSITY);
+    Some(
+        json!({"walls_index": k, "file": m.file.display().to_string(), "density_kg_m3": DEFAULT_DENSITY,
+        "mesh": json_mass(&exact), "particles": json_mass(&sum),
+        "relative_difference_mass": (sum.mass - exact.mass) / exact.mass}),
+    )
+}
+
+/// What the stage made.
+pub struct Summary {
+    pub fluid: usize,
+    pub walls: usize,
+    pub seconds: f64,
+    pub warnings: Vec<String>,
+}
+
+/// Run the voxelize stage of `case` into `dir`.
+pub fn run<const D: usize>(case: &Case, dir: &Path) -> Result<Summary, VoxelizeError> {
+    let start = Instant::now();
+    let par = Params::<D>::from_case(case);
+    let (fluid, walls, setup) = scenario::build::<D>(case, par.radius)?;
+    let seconds = start.elapsed().as_secs_f64();
+    crate::stages::prepare(dir, |name| {
+        name.starts_with("surface_") && name.ends_with(".vtp")
+    })?;
+    io::particles_file::write(&dir.join("particles.bin"), &fluid, &walls)?;
+    io::write_vtu(&dir.join("walls.vtu"), &walls.point_cloud())?;
+    io::write_vtu(&dir.join("markers.vtu"), &walls.marker_cloud())?;
+    let lattice = scenario::lattice::<D>(case);
+    let mut masses = Vec::new();
+    for (k, w) in case.walls.iter().enumerate() {
+        if let Solid::Mesh(m) = w {
+            io::write_vtp(&dir.join(format!("surface_{k}.vtp")), &m.solid.mesh)?;
+            masses.extend(mass_report::<D>(case, k, &lattice));
+        }
+    }
+    let per_solid: Vec<usize> = (0..case.walls.len())
+        .map(|k| walls.solid.iter().filter(|&&s| s as usize == k).count())
+        .collect();
+    let (advice, warnings) = advice::advice(case);
+    // Stored per particle while simulating: see check.rs; here the particle file's own size.
+    let bytes = (fluid.len() * (2 * D + 1) * 8 + walls.len() * ((2 * D + 1) * 8 + 6)) as f64;
+    let report = json!({
+        "case": case.path.display().to_string(),
+        "dimension": D, "d0_m": case.resolution.d0, "kernel_support_m": par.radius,
+        "counts": {"fluid": fluid.len(), "walls": walls.len(), "walls_per_solid": per_solid,
+                   "dropped_next_to_walls": setup.dropped},
+        "memory_estimate_mb": {"particle_file": bytes / 1e6},
+        "seconds": seconds,
+        "mass_properties": masses,
+        "resolution": advice,
+        "warnings": warnings,
+    });
+    io::write_atomic(
+        &dir.join("voxelize.json"),
+        serde_json::to_string_pretty(&report)
+            .unwrap_or_default()
+            .as_bytes(),
+    )?;
+    Ok(Summary {
+        fluid: fluid.len(),
+        walls: walls.len(),
+        seconds,
+        warnings,
+    })
+}

@@ -1,0 +1,140 @@
+//! The voxelize stage's files: the particle file round-trips and detects corruption, and the
+//! .vtu/.vtp files are read back by independent readers (Python meshio for .vtu, Python's XML
+//! parser for .vtp; `python3 -m pip install meshio numpy`).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use washout::config::load_case;
+use washout::io::particles_file;
+use washout::particles::{FluidSet, WallSet};
+use washout::stages::voxelize;
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/config/good")
+        .join(name)
+}
+
+fn out_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("washout-voxelize-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn same<const D: usize>(a: &(FluidSet<D>, WallSet<D>), b: &(FluidSet<D>, WallSet<D>)) {
+    assert_eq!(a.0.pos, b.0.pos);
+    assert_eq!(a.0.vel, b.0.vel);
+    assert_eq!(a.1.pos, b.1.pos);
+    assert_eq!(a.1.normal, b.1.normal);
+    assert_eq!(a.1.dist, b.1.dist);
+    assert_eq!(a.1.marker, b.1.marker);
+    assert_eq!(a.1.solid, b.1.solid);
+    assert_eq!(a.1.side, b.1.side);
+}
+
+const PY_CHECK: &str = r#"
+import sys, json, xml.etree.ElementTree as ET
+import meshio
+d, nw, nsurf = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+w = meshio.read(d + "/walls.vtu")
+assert w.points.shape == (nw, 3), w.points.shape
+for k in ("normal", "distance", "solid", "side"):
+    assert k in w.point_data, k
+n = w.point_data["normal"]
+assert abs((n * n).sum(axis=1) - 1).max() < 1e-9
+assert (w.point_data["distance"] > 0).all()
+m = meshio.read(d + "/markers.vtu")
+x = w.points + 2 * w.point_data["distance"][:, None] * n
+assert abs(m.points - x).max() < 1e-9
+root = ET.parse(d + "/surface_1.vtp").getroot()
+piece = root.find("PolyData/Piece")
+npts, npoly = int(piece.get("NumberOfPoints")), int(piece.get("NumberOfPolys"))
+arrays = {a.get("Name"): [float(v) for v in a.text.split()] for a in root.iter("DataArray")}
+assert len(arrays["Points"]) == 3 * npts and npoly == nsurf
+assert max(arrays["connectivity"]) < npts and len(arrays["connectivity"]) == 3 * npoly
+assert arrays["offsets"][-1] == 3 * npoly and len(arrays["normal"]) == 3 * npoly
+print(json.dumps({"walls": nw, "surface_points": npts, "surface_faces": npoly}))
+"#;
+
+fn read_back_with_python(dir: &Path, walls: usize, faces: usize) {
+    let out = Command::new("python3")
+        .args(["-c", PY_CHECK])
+        .arg(dir)
+        .arg(walls.to_string())
+        .arg(faces.to_string())
+        .output()
+        .expect("python3 runs");
+    assert!(
+        out.status.success(),
+        "the independent reader failed (needs `python3 -m pip install meshio numpy`): {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn stage_files_of_a_3d_girder_case() {
+    let case = load_case(&fixture("mesh_girder_3d.yaml"), &[]).expect("loads");
+    let dir = out_dir("3d");
+    let summary = voxelize::run::<3>(&case, &dir).expect("runs");
+    for name in [
+        "particles.bin",
+        "walls.vtu",
+        "markers.vtu",
+        "surface_1.vtp",
+        "voxelize.json",
+    ] {
+        assert!(dir.join(name).is_file(), "{name} missing");
+    }
+    let built = washout::scenario::build::<3>(&case, 3.0 * case.resolution.d0).expect("builds");
+    let read = particles_file::read::<3>(&dir.join("particles.bin")).expect("reads back");
+    same(&(built.0, built.1), &read);
+    assert_eq!(read.1.len(), summary.walls);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("voxelize.json")).unwrap()).unwrap();
+    assert_eq!(json["counts"]["walls"], summary.walls);
+    assert_eq!(json["mass_properties"][0]["walls_index"], 1);
+    assert!(json["warnings"]
+        .as_array()
+        .is_some_and(|w| w.len() == summary.warnings.len()));
+    let faces = washout::geometry::generate::girder_real_segment()
+        .faces
+        .len();
+    read_back_with_python(&dir, summary.walls, faces);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn stage_files_of_a_2d_girder_case() {
+    let case = load_case(&fixture("mesh_girder_2d.yaml"), &[]).expect("loads");
+    let dir = out_dir("2d");
+    let summary = voxelize::run::<2>(&case, &dir).expect("runs");
+    let read = particles_file::read::<2>(&dir.join("particles.bin")).expect("reads back");
+    assert_eq!(read.1.len(), summary.walls);
+    assert!(particles_file::read::<3>(&dir.join("particles.bin"))
+        .unwrap_err()
+        .to_string()
+        .contains("a 2D particle file, expected 3D"));
+    read_back_with_python(&dir, summary.walls, 12);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_corrupt_or_truncated_particle_file_is_an_error_not_a_panic() {
+    let case = load_case(&fixture("mesh_girder_2d.yaml"), &[]).expect("loads");
+    let (fluid, walls, _) = washout::scenario::build::<2>(&case, 0.015).expect("builds");
+    let bytes = particles_file::encode(&fluid, &walls);
+    let mut flipped = bytes.clone();
+    flipped[100] ^= 1;
+    let e = particles_file::decode::<2>(&flipped).unwrap_err();
+    assert!(e.starts_with("checksum mismatch"), "{e}");
+    for cut in [0, 7, 39, 100, bytes.len() - 1] {
+        assert!(particles_file::decode::<2>(&bytes[..cut]).is_err());
+    }
+    let mut version = bytes.clone();
+    version[8] = 9;
+    let n = version.len() - 8;
+    let sum = washout::stages::fnv1a(&version[..n]);
+    version[n..].copy_from_slice(&sum.to_le_bytes());
+    let e = particles_file::decode::<2>(&version).unwrap_err();
+    assert!(e.contains("format version 9"), "{e}");
+}
