@@ -84,20 +84,23 @@ pub fn run<const D: usize>(case: &Case, dir: &Path) -> Result<Summary, VoxelizeE
     let par = Params::<D>::from_case(case);
     let (fluid, walls, setup) = scenario::build::<D>(case, par.radius)?;
     let seconds = start.elapsed().as_secs_f64();
+    let lattice = scenario::lattice::<D>(case);
+    let masses: Vec<Value> = (0..case.walls.len())
+        .filter_map(|k| mass_report::<D>(case, k, &lattice))
+        .collect();
+    let mass_seconds = start.elapsed().as_secs_f64() - seconds;
     crate::stages::prepare(dir, |name| {
         name.starts_with("surface_") && name.ends_with(".vtp")
     })?;
     io::particles_file::write(&dir.join("particles.bin"), &fluid, &walls)?;
     io::write_vtu(&dir.join("walls.vtu"), &walls.point_cloud())?;
     io::write_vtu(&dir.join("markers.vtu"), &walls.marker_cloud())?;
-    let lattice = scenario::lattice::<D>(case);
-    let mut masses = Vec::new();
     for (k, w) in case.walls.iter().enumerate() {
         if let Solid::Mesh(m) = w {
             io::write_vtp(&dir.join(format!("surface_{k}.vtp")), &m.solid.mesh)?;
-            masses.extend(mass_report::<D>(case, k, &lattice));
         }
     }
+    let write_seconds = start.elapsed().as_secs_f64() - seconds - mass_seconds;
     let per_solid: Vec<usize> = (0..case.walls.len())
         .map(|k| walls.solid.iter().filter(|&&s| s as usize == k).count())
         .collect();
@@ -110,7 +113,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path) -> Result<Summary, VoxelizeE
         "counts": {"fluid": fluid.len(), "walls": walls.len(), "walls_per_solid": per_solid,
                    "dropped_next_to_walls": setup.dropped},
         "memory_estimate_mb": {"particle_file": bytes / 1e6},
-        "seconds": seconds,
+        "seconds": {"particles": seconds, "mass_comparison": mass_seconds, "writing": write_seconds},
         "mass_properties": masses,
         "resolution": advice,
         "warnings": warnings,
