@@ -178,3 +178,16 @@ fn ten_thousand_random_and_mutated_inputs_never_panic() {
         "the generator should produce both: {ok} ok, {errors} errors"
     );
 }
+
+#[cfg(not(feature = "meshio"))]
+#[test]
+fn other_formats_without_the_meshio_feature_say_how_to_enable_it() {
+    let error = MeshSolid::load(Path::new("geometry/girder.obj"), &Placement::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.starts_with("geometry/girder.obj: `.obj` meshes are read through Python meshio"),
+        "{error}"
+    );
+    assert!(error.contains("--features meshio"), "{error}");
+}

@@ -138,3 +138,24 @@ fn a_corrupt_or_truncated_particle_file_is_an_error_not_a_panic() {
     let e = particles_file::decode::<2>(&version).unwrap_err();
     assert!(e.contains("format version 9"), "{e}");
 }
+
+#[test]
+fn resolution_advice_warns_below_3_across_the_thinnest_part_and_10_across_the_height() {
+    use washout::voxelize::advice::advice;
+    let fine = load_case(&fixture("mesh_girder_2d.yaml"), &[]).expect("loads");
+    let (lines, warnings) = advice(&fine);
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let set = [washout::config::parse_override("resolution.d0=0.02").expect("override")];
+    let coarse = load_case(&fixture("mesh_girder_2d.yaml"), &set).expect("loads");
+    let (_, warnings) = advice(&coarse);
+    assert_eq!(warnings.len(), 2, "{warnings:?}");
+    assert!(
+        warnings[0].contains("particles across the thinnest part"),
+        "{warnings:?}"
+    );
+    assert!(
+        warnings[1].contains("2.5 particles across the girder height"),
+        "{warnings:?}"
+    );
+}

@@ -10,7 +10,7 @@
 
 use super::checks;
 use super::mass::{mass_properties, MassProperties};
-use super::stl::{self, RawMesh};
+use super::stl::RawMesh;
 use super::transform::Placement;
 use super::MeshError;
 use parry3d_f64::math::Vector as V3;
@@ -67,7 +67,7 @@ fn v3(p: [f64; 3]) -> V3 {
 impl MeshSolid {
     /// Reads, places and checks a mesh file.
     pub fn load(path: &Path, placement: &Placement) -> Result<Self, MeshError> {
-        let mut mesh = stl::read(path)?;
+        let mut mesh = super::import::read(path)?;
         placement.apply(&mut mesh.vertices);
         Self::from_mesh(mesh, path, placement.units.name())
     }

@@ -4,8 +4,11 @@
 
 mod checks;
 pub mod generate;
+mod import;
 pub mod mass;
 mod mesh;
+#[cfg(feature = "meshio")]
+mod meshio;
 mod sdf;
 mod section;
 pub mod stl;
