@@ -217,7 +217,9 @@ fn pipeline_errors() {
         .unwrap_err()
         .to_string();
     assert!(
-        message.ends_with("bad_stage.yaml:3: stages[1]: expected one of: simulate; got \"mesh\""),
+        message.ends_with(
+            "bad_stage.yaml:3: stages[1]: expected one of: voxelize, simulate; got \"mesh\""
+        ),
         "{message}"
     );
 }

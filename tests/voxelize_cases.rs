@@ -176,6 +176,7 @@ fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
         file: "plate.stl".into(),
         placement: Placement::default(),
         fill: false,
+        density: 7850.0,
         solid,
         section: Some(Arc::new(section)),
     });

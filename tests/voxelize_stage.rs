@@ -93,6 +93,7 @@ fn stage_files_of_a_3d_girder_case() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("voxelize.json")).unwrap()).unwrap();
     assert_eq!(json["counts"]["walls"], summary.walls);
     assert_eq!(json["mass_properties"][0]["walls_index"], 1);
+    assert_eq!(json["mass_properties"][0]["density_kg_m3"], 2400.0);
     assert!(json["warnings"]
         .as_array()
         .is_some_and(|w| w.len() == summary.warnings.len()));

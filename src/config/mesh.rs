@@ -7,6 +7,10 @@ use super::path::YamlPath;
 use super::raw;
 use crate::geometry::{MeshSolid, Placement, Section, Units};
 use std::path::Path;
+
+/// Density of a solid for its mass properties when the case gives none [kg/m³]: reinforced
+/// concrete.
+pub const DEFAULT_DENSITY: f64 = 2500.0;
 use std::sync::Arc;
 
 fn triple(v: Option<&raw::Vector>, path: &YamlPath, unit: Unit) -> Checked<[f64; 3]> {
@@ -85,6 +89,13 @@ pub fn mesh(raw: &raw::Mesh, path: &YamlPath, dim: usize, case_file: &Path) -> C
         file,
         placement,
         fill: raw.fill.unwrap_or(false),
+        density: real_or(
+            raw.density.as_ref(),
+            DEFAULT_DENSITY,
+            &path.key("density"),
+            Range::POSITIVE,
+            Unit::Density,
+        )?,
         solid: Arc::new(solid),
         section,
     })

@@ -85,6 +85,8 @@ pub struct MeshWall {
     pub placement: crate::geometry::Placement,
     /// Fill the solid with wall particles (PMS bodies) instead of a shell one support thick.
     pub fill: bool,
+    /// The solid's density [kg/m³] for its mass properties (default 2500, reinforced concrete).
+    pub density: f64,
     pub solid: std::sync::Arc<crate::geometry::MeshSolid>,
     /// The cross-section at y = `slice_y` (2D cases only).
     pub section: Option<std::sync::Arc<crate::geometry::Section>>,
@@ -95,6 +97,7 @@ impl PartialEq for MeshWall {
         self.file == other.file
             && self.placement == other.placement
             && self.fill == other.fill
+            && self.density == other.density
             && self.solid == other.solid
             && self.section == other.section
     }

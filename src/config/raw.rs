@@ -114,6 +114,7 @@ pub struct Mesh {
     pub translate: Option<Vector>,
     pub slice_y: Option<Num>,
     pub fill: Option<bool>,
+    pub density: Option<Num>,
 }
 
 #[derive(Debug, Deserialize)]

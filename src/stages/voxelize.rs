@@ -18,10 +18,6 @@ use serde_json::{json, Value};
 use std::path::Path;
 use std::time::Instant;
 
-/// Density of a girder for its mass properties when the case gives none [kg/m³]: reinforced
-/// concrete.
-pub const DEFAULT_DENSITY: f64 = 2500.0;
-
 #[derive(Debug, thiserror::Error)]
 pub enum VoxelizeError {
     #[error(transparent)]
@@ -60,11 +56,11 @@ fn mass_report<const D: usize>(case: &Case, k: usize, lattice: &Lattice<D>) -> O
             "relative_difference": (particles - area) / area}),
         );
     }
-    let exact = m.solid.mass_properties(DEFAULT_DENSITY);
+    let exact = m.solid.mass_properties(m.density);
     let points: Vec<[f64; 3]> = inside.iter().map(|p| [p[0], p[1], p[2]]).collect();
-    let sum = mass::point_mass_properties(&points, d0, DEFAULT_DENSITY);
+    let sum = mass::point_mass_properties(&points, d0, m.density);
     Some(
-        json!({"walls_index": k, "file": m.file.display().to_string(), "density_kg_m3": DEFAULT_DENSITY,
+        json!({"walls_index": k, "file": m.file.display().to_string(), "density_kg_m3": m.density,
         "mesh": json_mass(&exact), "particles": json_mass(&sum),
         "relative_difference_mass": (sum.mass - exact.mass) / exact.mass}),
     )

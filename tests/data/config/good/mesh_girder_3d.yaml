@@ -11,6 +11,7 @@ walls:
       file: ../../../../geometry/girder_real_segment_mm.stl
       units: mm
       scale: 0.01
+      density: 2400
       rotate_deg: [0, 0, 0]
       translate: [0.15, 0.0, 0.08]
 resolution:
