@@ -145,3 +145,31 @@ impl Section {
         (lo, hi)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::generate;
+    use std::path::Path;
+
+    fn section(mesh: crate::geometry::stl::RawMesh) -> Section {
+        let solid = MeshSolid::from_mesh(mesh, Path::new("t.stl"), "m").expect("valid");
+        Section::slice(&solid, 0.0).expect("cut")
+    }
+
+    #[test]
+    fn thinnest_part_and_area_of_model_sections() {
+        let rect = section(generate::girder_rect_model());
+        assert!(
+            (rect.thinnest() - 0.05).abs() < 1e-12,
+            "{}",
+            rect.thinnest()
+        );
+        assert!((rect.area() - 0.005).abs() < 1e-12);
+        let trapezoid = section(generate::girder_trapezoid_model());
+        assert!((trapezoid.area() - 0.004).abs() < 1e-12);
+        // Conservative next to its acute corners: a chord from the slanted side to the top.
+        let t = trapezoid.thinnest();
+        assert!(t > 0.02 && t <= 0.05 + 1e-12, "{t}");
+    }
+}

@@ -1,5 +1,8 @@
 //! Resolution advice for mesh solids (DESIGN §3): particles across the thinnest part and
-//! across the girder height, with warnings below 3 and 10.
+//! across the girder height, with warnings below 3 and 10. The thinnest part is the shortest
+//! inward-normal chord from a face (segment) centre to the opposite surface: exact for webs,
+//! flanges and slabs with right-angled corners, and conservative (shorter than the part) next
+//! to acute corners, e.g. 0.034 m for the 0.05 m high trapezoid model with its 68° corners.
 
 use crate::config::model::{Case, Solid};
 
