@@ -2,14 +2,19 @@
 
 use crate::cli::{Cli, Command};
 use crate::config::{self, model::Case, ConfigError};
-use crate::stages::{self, simulate};
+use crate::stages::{self, simulate, simulate::Resume};
 use anyhow::Context;
 use std::path::Path;
 
-/// Exit code of an error: 2 invalid input, 3 numerical blow-up, 4 output I/O, 1 otherwise.
+/// Exit code of an error: 2 invalid input (case or checkpoint), 3 numerical blow-up, 4 output
+/// I/O, 130 interrupted by SIGINT/SIGTERM (after writing a checkpoint), 1 otherwise.
 pub fn exit_code(e: &anyhow::Error) -> i32 {
-    if e.downcast_ref::<ConfigError>().is_some()
+    if e.downcast_ref::<crate::interrupt::Interrupted>().is_some() {
+        crate::interrupt::EXIT_CODE
+    } else if e.downcast_ref::<ConfigError>().is_some()
         || e.downcast_ref::<crate::scenario::SetupError>().is_some()
+        || e.downcast_ref::<crate::io::checkpoint::CheckpointError>()
+            .is_some()
     {
         2
     } else if e.downcast_ref::<crate::isph::BlowUpError>().is_some() {
@@ -43,18 +48,35 @@ fn is_case_file(path: &Path) -> bool {
         .unwrap_or(false)
 }
 
-fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
+/// The command line that continues an interrupted run: the same arguments, with `--resume` for
+/// `simulate` (`run` resumes by itself).
+fn resume_command(cli: &Cli) -> String {
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    if matches!(cli.command, Command::Simulate { resume: false, .. }) {
+        args.push("--resume".into());
+    }
+    let quote = |a: String| {
+        if a.is_empty() || a.contains(|c: char| c.is_whitespace() || "'\"$`\\".contains(c)) {
+            format!("'{}'", a.replace('\'', "'\\''"))
+        } else {
+            a
+        }
+    };
+    std::iter::once("washout".to_string())
+        .chain(args.into_iter().map(quote))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn simulate_stage(case: &Case, out: &Path, cli: &Cli, resume: Resume) -> anyhow::Result<()> {
     let dir = stages::stage_dir(out, &case.name, "simulate");
     // Results are identical only for a fixed thread count, so it is an input of the stage.
-    let hash = stages::fnv1a(
-        format!(
-            "{case:?}{}{}",
-            env!("CARGO_PKG_VERSION"),
-            rayon::current_num_threads()
-        )
-        .as_bytes(),
-    );
-    if !force && stages::recorded_hash(&dir) == Some(hash) {
+    // When checkpoints are written does not change them, so it is not.
+    let mut key = case.clone();
+    key.simulate.checkpoint = Default::default();
+    let threads = rayon::current_num_threads();
+    let hash = stages::fnv1a(format!("{key:?}{}{threads}", env!("CARGO_PKG_VERSION")).as_bytes());
+    if resume == Resume::IfPossible && stages::recorded_hash(&dir) == Some(hash) {
         if !cli.quiet {
             println!(
                 "simulate: {} is up to date (inputs unchanged), skipped",
@@ -70,6 +92,9 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Re
     let opt = simulate::Options {
         progress: !cli.quiet,
         verbose: cli.verbose,
+        resume,
+        header: crate::io::checkpoint::Header::current(case.dimension, hash, threads),
+        resume_command: resume_command(cli),
     };
     let s = match case.dimension {
         2 => simulate::run::<2>(case, &dir, &opt)?,
@@ -111,15 +136,20 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             for stage in &pipeline.stages {
                 match stage {
                     config::model::StageName::Simulate => {
-                        simulate_stage(&case, &cli.out, &cli, false)?
+                        simulate_stage(&case, &cli.out, &cli, Resume::IfPossible)?
                     }
                 }
             }
             Ok(())
         }
-        Command::Simulate { file } => {
+        Command::Simulate { file, resume } => {
             let case = config::load_case(file, &overrides)?;
-            simulate_stage(&case, &cli.out, &cli, true)
+            let resume = if *resume {
+                Resume::Required
+            } else {
+                Resume::Never
+            };
+            simulate_stage(&case, &cli.out, &cli, resume)
         }
         Command::Check { file } => {
             let case = if is_case_file(file) {

@@ -1,4 +1,4 @@
-//! Command line (clap): `washout run|simulate|check|calibrate|bench` with global `--out`,
+//! Command line (clap): `washout run|simulate [--resume]|check|calibrate|bench` with global `--out`,
 //! `--threads`, `--set PATH=VALUE`, `-v/-q`.
 
 use clap::{Parser, Subcommand};
@@ -38,7 +38,12 @@ pub enum Command {
         file: PathBuf,
     },
     /// Run the simulate stage of one case file.
-    Simulate { file: PathBuf },
+    Simulate {
+        file: PathBuf,
+        /// Continue from the newest valid checkpoint of an interrupted run.
+        #[arg(long)]
+        resume: bool,
+    },
     /// Validate a pipeline or case file and print what it will cost, without running it.
     Check { file: PathBuf },
     /// Sweep the density-relaxation α on a still tank started from a jittered lattice.

@@ -10,6 +10,7 @@ pub mod check;
 pub mod cli;
 pub mod config;
 pub mod geometry;
+pub mod interrupt;
 pub mod io;
 pub mod isph;
 pub mod kernel;

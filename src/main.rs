@@ -1,5 +1,5 @@
 //! Entry point: parse the command line, run, and map errors to exit codes
-//! (1 other, 2 invalid input, 3 numerical blow-up, 4 output I/O).
+//! (1 other, 2 invalid input, 3 numerical blow-up, 4 output I/O, 130 interrupted).
 
 use clap::Parser;
 use washout::cli::Cli;
@@ -9,8 +9,14 @@ fn main() {
     match washout::app::run(cli) {
         Ok(()) => {}
         Err(e) => {
-            eprintln!("error: {}", washout::app::one_line(&e));
-            std::process::exit(washout::app::exit_code(&e));
+            let code = washout::app::exit_code(&e);
+            let prefix = if code == washout::interrupt::EXIT_CODE {
+                ""
+            } else {
+                "error: "
+            };
+            eprintln!("{prefix}{}", washout::app::one_line(&e));
+            std::process::exit(code);
         }
     }
 }

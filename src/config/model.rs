@@ -182,6 +182,17 @@ pub struct Simulate {
     pub solver: Solver,
     pub time_step: TimeStep,
     pub blow_up: BlowUp,
+    pub checkpoint: Checkpoint,
+}
+
+/// When `simulate` writes a checkpoint (either rule, whichever comes first; neither: only on
+/// an interruption by SIGINT/SIGTERM).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Checkpoint {
+    /// Simulated seconds between checkpoints.
+    pub every_time: Option<f64>,
+    /// Wall-clock minutes between checkpoints.
+    pub every_wall_minutes: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]

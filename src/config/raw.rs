@@ -161,6 +161,14 @@ pub struct Simulate {
     pub time_step: TimeStep,
     #[serde(default)]
     pub blow_up: BlowUp,
+    pub checkpoint: Option<Checkpoint>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Checkpoint {
+    pub every_time: Option<Num>,
+    pub every_wall_minutes: Option<Num>,
 }
 
 #[derive(Debug, Default, Deserialize)]

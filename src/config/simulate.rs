@@ -51,6 +51,33 @@ pub fn simulate(raw: &raw::Simulate, path: &YamlPath, dim: usize) -> Checked<mod
         solver: solver(&raw.solver, &at("solver"))?,
         time_step: time_step(&raw.time_step, &at("time_step"))?,
         blow_up: blow_up(&raw.blow_up, &at("blow_up"))?,
+        checkpoint: match &raw.checkpoint {
+            Some(c) => checkpoint(c, &at("checkpoint"))?,
+            None => model::Checkpoint::default(),
+        },
+    })
+}
+
+fn checkpoint(raw: &raw::Checkpoint, path: &YamlPath) -> Checked<model::Checkpoint> {
+    if raw.every_time.is_none() && raw.every_wall_minutes.is_none() {
+        return Err(Issue::new(
+            path,
+            "expected every_time (simulated seconds) or every_wall_minutes, or both",
+        ));
+    }
+    let positive =
+        |num: &raw::Num, key: &str, unit| real(num, &path.key(key), Range::POSITIVE, unit);
+    Ok(model::Checkpoint {
+        every_time: raw
+            .every_time
+            .as_ref()
+            .map(|n| positive(n, "every_time", Unit::Second))
+            .transpose()?,
+        every_wall_minutes: raw
+            .every_wall_minutes
+            .as_ref()
+            .map(|n| positive(n, "every_wall_minutes", Unit::Plain))
+            .transpose()?,
     })
 }
 

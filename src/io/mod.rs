@@ -1,10 +1,14 @@
-//! Output files: VTU point clouds, the ParaView collection that indexes them, CSV time series.
+//! Output files: VTU point clouds, the ParaView collection that indexes them, CSV time series,
+//! checkpoints.
 //! Every writer replaces its file atomically (see [`atomic`]), so a crash or a full disk never
 //! leaves a torn file behind, and a previous version survives a failed write.
 
 pub mod atomic;
+pub mod binary;
+pub mod checkpoint;
 pub mod csv;
 pub mod pvd;
+pub mod state_codec;
 pub mod vtu;
 
 #[cfg(test)]

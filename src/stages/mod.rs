@@ -3,6 +3,8 @@
 //! configuration and the code version) matches the one its last complete run recorded.
 //! This is the only code that knows the file names in outputs/.
 
+mod outputs;
+mod restart;
 pub mod simulate;
 
 use std::path::{Path, PathBuf};
@@ -12,15 +14,7 @@ pub fn stage_dir(out_root: &Path, case: &str, stage: &str) -> PathBuf {
     out_root.join(case).join(stage)
 }
 
-/// FNV-1a 64-bit hash: stable across runs and platforms (unlike std's RandomState).
-pub fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf29ce484222325;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x100000001b3);
-    }
-    h
-}
+pub use crate::io::binary::fnv1a;
 
 const MARKER: &str = "stage.json";
 

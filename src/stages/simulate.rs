@@ -1,12 +1,16 @@
 //! The simulate stage: runs the ISPH wash-out of a case and writes, under
 //! `outputs/<case>/simulate/`: `fluid.pvd` + `fluid_NNNNNN.vtu` frames, `walls.vtu` and
-//! `markers.vtu` once, `solver.csv`, `gauges.csv`, `forces.csv` and `stage.json`.
+//! `markers.vtu` once, `solver.csv`, `gauges.csv`, `forces.csv`, `stage.json`, and the
+//! checkpoints `checkpoint.bin` / `checkpoint.prev.bin` (see `io::checkpoint`).
 
-use crate::config::model::{Case, GaugeKind};
-use crate::io::{self, CsvTable, PvdCollection};
+use super::outputs::{frame_index, Outputs};
+use super::restart;
+use crate::config::model::Case;
+use crate::interrupt::{self, Interrupted};
+use crate::io::{self, checkpoint};
 use crate::simulation::Simulation;
 use std::path::Path;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// What a finished run reports.
 #[derive(Debug, Clone)]
@@ -21,110 +25,101 @@ pub struct Summary {
     pub unconverged_solves: u64,
 }
 
+/// Whether a run continues from a checkpoint.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Resume {
+    /// Start over (`washout simulate`).
+    Never,
+    /// Continue from the newest usable checkpoint, or fail (`washout simulate --resume`).
+    Required,
+    /// Continue if a usable checkpoint of the same inputs exists, else start over (`washout run`).
+    IfPossible,
+}
+
 pub struct Options {
     pub progress: bool,
     pub verbose: bool,
+    pub resume: Resume,
+    /// The header the run's checkpoints carry (input hash, threads).
+    pub header: checkpoint::Header,
+    /// The command line that continues the run, for the interruption message.
+    pub resume_command: String,
 }
 
-fn gauge_columns(case: &Case) -> Vec<String> {
-    let mut cols = vec!["t".to_string()];
-    for g in &case.output.gauges {
-        match g.kind {
-            GaugeKind::Velocity => {
-                let axes: &[&str] = if case.dimension == 2 {
-                    &["x", "z"]
-                } else {
-                    &["x", "y", "z"]
-                };
-                cols.extend(axes.iter().map(|a| format!("{}_u{a}", g.name)));
-            }
-            _ => cols.push(g.name.clone()),
+/// The outputs of a resumed run, or `None` to start over.
+fn restore<const D: usize>(
+    case: &Case,
+    dir: &Path,
+    opt: &Options,
+    sim: &mut Simulation<D>,
+) -> anyhow::Result<Option<Outputs>> {
+    if opt.resume == Resume::Never {
+        return Ok(None);
+    }
+    let loaded = restart::load::<D>(dir, &opt.header, case, sim.state.walls.len());
+    let r = match (loaded, opt.resume) {
+        (Ok(Some(r)), _) => r,
+        (Ok(None), Resume::Required) => anyhow::bail!(
+            "cannot resume: no checkpoint in {} (run without --resume, with simulate.checkpoint set in the case)",
+            dir.display()
+        ),
+        (Err(e), Resume::Required) => return Err(e.into()),
+        (Ok(None), _) => return Ok(None),
+        (Err(e), _) => {
+            eprintln!("not resuming: {e}; starting over");
+            return Ok(None);
         }
-    }
-    cols
-}
-
-fn force_columns<const D: usize>() -> Vec<String> {
-    let axes: &[&str] = if D == 2 {
-        &["x", "z"]
-    } else {
-        &["x", "y", "z"]
     };
-    let mut c = vec!["t".to_string()];
-    for part in ["pressure", "viscous"] {
-        c.extend(axes.iter().map(|a| format!("walls_f{a}_{part}")));
+    for e in &r.skipped {
+        eprintln!("warning: {e}; using the previous one");
     }
-    c
+    if opt.progress {
+        println!(
+            "resuming from {} at t = {:.6} s (step {})",
+            r.path.display(),
+            r.state.time,
+            r.state.step
+        );
+    }
+    sim.state = r.state;
+    Ok(Some(r.outputs))
 }
 
 /// Run the simulate stage of `case` into `dir`.
 pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Result<Summary> {
     let start = Instant::now();
+    interrupt::install();
     let mut sim = Simulation::<D>::new(case)?;
-    super::prepare(dir, |name| {
-        name.starts_with("fluid_") && name.ends_with(".vtu")
-    })?;
-    io::write_vtu(&dir.join("walls.vtu"), &sim.state.walls.point_cloud())?;
-    io::write_vtu(&dir.join("markers.vtu"), &sim.state.walls.marker_cloud())?;
-    let mut pvd = PvdCollection::default();
-    let mut solver = CsvTable::new(&[
-        "t",
-        "dt",
-        "alpha",
-        "iterations",
-        "residual",
-        "converged",
-        "density_error",
-        "u_max",
-        "dt_limit",
-        "wall_neighbors",
-        "wall_assembly",
-        "wall_solve",
-        "wall_rest",
-    ]);
-    let mut gauges = CsvTable::new(&gauge_columns(case));
-    let mut forces = CsvTable::new(&force_columns::<D>());
-    let end = case.simulate.end_time;
-    let interval = case.output.frame_interval;
-    let bar = progress_bar(opt.progress, end);
-    let mut frame = 0usize;
-    let mut next_frame;
-    let (mut iters, mut unconverged) = (0u64, 0u64);
-    let mut warned_fixed = false;
-    let write_frame = |sim: &Simulation<D>,
-                       frame: usize,
-                       pvd: &mut PvdCollection,
-                       tables: [&CsvTable; 3]|
-     -> anyhow::Result<()> {
-        let name = format!("fluid_{frame:06}.vtu");
-        io::write_vtu(&dir.join(&name), &sim.state.fluid.point_cloud())?;
-        pvd.push(sim.state.time, name);
-        pvd.write(&dir.join("fluid.pvd"))?;
-        tables[0].write(&dir.join("solver.csv"))?;
-        tables[1].write(&dir.join("gauges.csv"))?;
-        tables[2].write(&dir.join("forces.csv"))?;
-        Ok(())
-    };
-    let record = |sim: &Simulation<D>, gauges: &mut CsvTable, forces: &mut CsvTable| {
-        let mut row = vec![sim.state.time];
-        for g in &case.output.gauges {
-            row.extend(sim.gauge(g));
+    let walls = (
+        sim.state.walls.point_cloud(),
+        sim.state.walls.marker_cloud(),
+    );
+    let restored = restore(case, dir, opt, &mut sim)?;
+    match &restored {
+        Some(out) => restart::roll_back(dir, out)?,
+        None => super::prepare(dir, |name| {
+            frame_index(name).is_some() || checkpoint::SLOTS.contains(&name)
+        })?,
+    }
+    io::write_vtu(&dir.join("walls.vtu"), &walls.0)?;
+    io::write_vtu(&dir.join("markers.vtu"), &walls.1)?;
+    let mut out = match restored {
+        Some(out) => out,
+        None => {
+            let mut out = Outputs::new(case);
+            out.frame(case, &sim, dir)?;
+            out
         }
-        gauges.push_row(&row);
-        let f = sim.wall_force(|_| true);
-        let mut row = vec![sim.state.time];
-        row.extend(f.pressure.iter());
-        row.extend(f.viscous.iter());
-        forces.push_row(&row);
     };
-    record(&sim, &mut gauges, &mut forces);
-    write_frame(&sim, frame, &mut pvd, [&solver, &gauges, &forces])?;
-    frame += 1;
-    next_frame = if interval > 0.0 {
-        interval
-    } else {
-        f64::INFINITY
-    };
+    let end = case.simulate.end_time;
+    let every = case.simulate.checkpoint;
+    let wall_every = every
+        .every_wall_minutes
+        .map(|m| Duration::from_secs_f64(m * 60.0));
+    let wall_before = out.counters.wall_seconds;
+    let first_step = sim.state.step;
+    let bar = progress_bar(opt.progress, end);
+    let mut last_save = Instant::now();
     let result = loop {
         if sim.state.time >= end - 1e-12 {
             break Ok(());
@@ -133,74 +128,69 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
             Ok(r) => r,
             Err(e) => break Err(e),
         };
-        iters += rep.iterations as u64;
         if !rep.converged {
-            unconverged += 1;
             bar.println(format!(
                 "warning: step {}: pressure solve did not converge ({} iterations, relative residual {:.2e} > {:.1e})",
                 sim.state.step, rep.iterations, rep.residual, case.simulate.solver.tolerance
             ));
         }
         if let Some(fixed) = case.simulate.time_step.fixed {
-            if fixed > rep.dt_limit && !warned_fixed {
-                warned_fixed = true;
+            if fixed > rep.dt_limit && !out.counters.warned_fixed {
+                out.counters.warned_fixed = true;
                 bar.println(format!(
                     "warning: step {}: the fixed Δt {fixed:.3e} s exceeds the stability limit {:.3e} s (CFL/viscous/force)",
                     sim.state.step, rep.dt_limit
                 ));
             }
         }
-        let t = &rep.times;
-        solver.push_row(&[
-            sim.state.time,
-            rep.dt,
-            rep.alpha,
-            rep.iterations as f64,
-            rep.residual,
-            if rep.converged { 1.0 } else { 0.0 },
-            rep.density_error,
-            rep.u_max,
-            rep.dt_limit,
-            t.neighbors,
-            t.assembly,
-            t.solve,
-            t.rest,
-        ]);
-        let is_last = sim.state.time >= end - 1e-12;
-        if sim.state.time >= next_frame - 1e-12 || is_last {
-            record(&sim, &mut gauges, &mut forces);
-            write_frame(&sim, frame, &mut pvd, [&solver, &gauges, &forces])?;
-            frame += 1;
-            if interval > 0.0 {
-                while next_frame <= sim.state.time + 1e-12 {
-                    next_frame += interval;
-                }
-            } else {
-                next_frame = f64::INFINITY;
-            }
+        out.push_step(sim.state.time, &rep);
+        let time = sim.state.time;
+        if time >= out.counters.next_frame - 1e-12 || time >= end - 1e-12 {
+            out.frame(case, &sim, dir)?;
         }
-        bar.set_position((sim.state.time / end * 1000.0) as u64);
-        let rate = sim.state.step as f64 / start.elapsed().as_secs_f64().max(1e-9);
+        let stop = interrupt::requested();
+        let due = time >= out.counters.next_checkpoint - 1e-12
+            || wall_every.is_some_and(|d| last_save.elapsed() >= d);
+        if due || stop {
+            if let Some(e) = every.every_time {
+                while out.counters.next_checkpoint <= time + 1e-12 {
+                    out.counters.next_checkpoint += e;
+                }
+            }
+            out.counters.wall_seconds = wall_before + start.elapsed().as_secs_f64();
+            restart::save(dir, &opt.header, &sim.state, &out)?;
+            last_save = Instant::now();
+        }
+        if stop {
+            bar.finish_and_clear();
+            return Err(Interrupted {
+                time,
+                step: sim.state.step,
+                resume: opt.resume_command.clone(),
+            }
+            .into());
+        }
+        bar.set_position((time / end * 1000.0) as u64);
+        let rate = (sim.state.step - first_step) as f64 / start.elapsed().as_secs_f64().max(1e-9);
         bar.set_message(format!(
-            "t = {:.4} s, step {}, {rate:.1} steps/s, {} it",
-            sim.state.time, sim.state.step, rep.iterations
+            "t = {time:.4} s, step {}, {rate:.1} steps/s, {} it",
+            sim.state.step, rep.iterations
         ));
     };
     bar.finish_and_clear();
-    solver.write(&dir.join("solver.csv"))?;
-    gauges.write(&dir.join("gauges.csv"))?;
-    forces.write(&dir.join("forces.csv"))?;
+    out.flush(dir)?;
     result?;
     let steps = sim.state.step;
+    let c = &out.counters;
     Ok(Summary {
         steps,
         time: sim.state.time,
-        wall_seconds: start.elapsed().as_secs_f64(),
+        wall_seconds: wall_before + start.elapsed().as_secs_f64(),
         fluid: sim.setup.fluid,
         walls: sim.setup.walls,
-        frames: frame,
-        mean_iterations: iters as f64 / steps.max(1) as f64,
-        unconverged_solves: unconverged,
+        frames: c.frame as usize,
+        mean_iterations: c.iterations as f64 / steps.max(1) as f64,
+        unconverged_solves: c.unconverged,
     })
 }
 

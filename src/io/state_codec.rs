@@ -1,0 +1,297 @@
+//! Bit-exact encoding of the simulation state, CSV tables and `.pvd` entries for checkpoints.
+//! Every struct is taken apart by an exhaustive pattern (no `..`), so a field added to
+//! `State`, `FluidSet` or `WallSet` is a compile error here until it is saved and restored.
+
+use super::binary::{Reader, Writer};
+use super::{CsvTable, PvdCollection};
+use crate::isph::State;
+use crate::particles::{FluidSet, WallSet};
+use crate::Vector;
+
+type Read<T> = Result<T, String>;
+
+fn vectors<const D: usize>(w: &mut Writer, v: &[Vector<D>]) {
+    w.seq(v, |w, x| x.iter().for_each(|c| w.f64(*c)));
+}
+
+fn read_vectors<const D: usize>(r: &mut Reader, what: &str) -> Read<Vec<Vector<D>>> {
+    r.seq(8 * D, what, |r| {
+        let mut x = Vector::<D>::zeros();
+        for c in x.iter_mut() {
+            *c = r.f64(what)?;
+        }
+        Ok(x)
+    })
+}
+
+fn reals(w: &mut Writer, v: &[f64]) {
+    w.seq(v, |w, x| w.f64(*x));
+}
+
+fn read_reals(r: &mut Reader, what: &str) -> Read<Vec<f64>> {
+    r.seq(8, what, |r| r.f64(what))
+}
+
+fn flags(w: &mut Writer, v: &[bool]) {
+    w.seq(v, |w, x| w.bool(*x));
+}
+
+fn read_flags(r: &mut Reader, what: &str) -> Read<Vec<bool>> {
+    r.seq(1, what, |r| r.bool(what))
+}
+
+fn encode_fluid<const D: usize>(w: &mut Writer, f: &FluidSet<D>) {
+    let FluidSet {
+        id,
+        pos,
+        vel,
+        p,
+        rho,
+        free_surface,
+    } = f;
+    w.seq(id, |w, x| w.u32(*x));
+    vectors(w, pos);
+    vectors(w, vel);
+    reals(w, p);
+    reals(w, rho);
+    flags(w, free_surface);
+}
+
+fn decode_fluid<const D: usize>(r: &mut Reader) -> Read<FluidSet<D>> {
+    let f = FluidSet {
+        id: r.seq(4, "fluid ids", |r| r.u32("fluid id"))?,
+        pos: read_vectors(r, "fluid positions")?,
+        vel: read_vectors(r, "fluid velocities")?,
+        p: read_reals(r, "fluid pressures")?,
+        rho: read_reals(r, "fluid densities")?,
+        free_surface: read_flags(r, "free-surface flags")?,
+    };
+    let n = f.id.len();
+    let lens = [
+        f.pos.len(),
+        f.vel.len(),
+        f.p.len(),
+        f.rho.len(),
+        f.free_surface.len(),
+    ];
+    same_length("fluid", n, &lens)?;
+    Ok(f)
+}
+
+fn encode_walls<const D: usize>(w: &mut Writer, s: &WallSet<D>) {
+    let WallSet {
+        pos,
+        normal,
+        dist,
+        marker,
+        wall_vel,
+        vel_visc,
+        vel_div,
+        p,
+        dry,
+        solid,
+        f_marker,
+    } = s;
+    vectors(w, pos);
+    vectors(w, normal);
+    reals(w, dist);
+    vectors(w, marker);
+    vectors(w, wall_vel);
+    vectors(w, vel_visc);
+    vectors(w, vel_div);
+    reals(w, p);
+    flags(w, dry);
+    w.seq(solid, |w, x| w.u32(*x as u32));
+    vectors(w, f_marker);
+}
+
+fn decode_walls<const D: usize>(r: &mut Reader) -> Read<WallSet<D>> {
+    let s = WallSet {
+        pos: read_vectors(r, "wall positions")?,
+        normal: read_vectors(r, "wall normals")?,
+        dist: read_reals(r, "wall distances")?,
+        marker: read_vectors(r, "markers")?,
+        wall_vel: read_vectors(r, "wall velocities")?,
+        vel_visc: read_vectors(r, "wall viscous velocities")?,
+        vel_div: read_vectors(r, "wall divergence velocities")?,
+        p: read_reals(r, "wall pressures")?,
+        dry: read_flags(r, "dry flags")?,
+        solid: r.seq(4, "solid indices", |r| {
+            let k = r.u32("solid index")?;
+            u16::try_from(k).map_err(|_| format!("solid index {k} exceeds {}", u16::MAX))
+        })?,
+        f_marker: read_vectors(r, "marker forces")?,
+    };
+    let lens = [
+        s.normal.len(),
+        s.dist.len(),
+        s.marker.len(),
+        s.wall_vel.len(),
+        s.vel_visc.len(),
+        s.vel_div.len(),
+        s.p.len(),
+        s.dry.len(),
+        s.solid.len(),
+        s.f_marker.len(),
+    ];
+    same_length("wall", s.pos.len(), &lens)?;
+    Ok(s)
+}
+
+fn same_length(set: &str, n: usize, lens: &[usize]) -> Read<()> {
+    match lens.iter().find(|&&l| l != n) {
+        Some(l) => Err(format!(
+            "{set} fields of different lengths ({n} and {l} particles)"
+        )),
+        None => Ok(()),
+    }
+}
+
+pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
+    let State {
+        fluid,
+        walls,
+        time,
+        step,
+        dt,
+        f_max,
+        nu_t,
+    } = s;
+    encode_fluid(w, fluid);
+    encode_walls(w, walls);
+    w.f64(*time);
+    w.u64(*step);
+    w.f64(*dt);
+    w.f64(*f_max);
+    reals(w, nu_t);
+}
+
+pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
+    let s = State {
+        fluid: decode_fluid(r)?,
+        walls: decode_walls(r)?,
+        time: r.f64("time")?,
+        step: r.u64("step")?,
+        dt: r.f64("time step")?,
+        f_max: r.f64("force bound")?,
+        nu_t: read_reals(r, "eddy viscosities")?,
+    };
+    same_length("fluid", s.fluid.len(), &[s.nu_t.len()])?;
+    Ok(s)
+}
+
+pub fn encode_table(w: &mut Writer, t: &CsvTable) {
+    w.seq(t.header(), |w, h| w.str(h));
+    w.seq(t.rows(), |w, row| reals(w, row));
+}
+
+/// A table whose header must be `expect` (the columns this run writes).
+pub fn decode_table(r: &mut Reader, expect: &[String], what: &str) -> Read<CsvTable> {
+    let header = r.seq(8, what, |r| r.str(what))?;
+    if header != expect {
+        return Err(format!(
+            "{what} has columns {header:?}, this case writes {expect:?}"
+        ));
+    }
+    let mut t = CsvTable::new(&header);
+    for row in r.seq(8, what, |r| read_reals(r, what))? {
+        if row.len() != header.len() {
+            return Err(format!(
+                "{what}: a row of {} values for {} columns",
+                row.len(),
+                header.len()
+            ));
+        }
+        t.push_row(&row);
+    }
+    Ok(t)
+}
+
+pub fn encode_pvd(w: &mut Writer, p: &PvdCollection) {
+    w.seq(&p.entries, |w, (t, f)| {
+        w.f64(*t);
+        w.str(f);
+    });
+}
+
+pub fn decode_pvd(r: &mut Reader) -> Read<PvdCollection> {
+    let entries = r.seq(16, "frame list", |r| {
+        Ok((r.f64("frame time")?, r.str("frame file")?))
+    })?;
+    Ok(PvdCollection { entries })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> State<2> {
+        let mut fluid = FluidSet::<2>::default();
+        let mut walls = WallSet::<2>::default();
+        for i in 0..5 {
+            let x = Vector::<2>::new(0.1 * i as f64, 1.0 / (i as f64 + 3.0));
+            fluid.push(x, x * 2.0, 1000.0 + i as f64);
+            walls.push(-x, Vector::<2>::new(0.0, 1.0), 0.01 * i as f64, i as u16);
+            fluid.p[i] = (i as f64).sqrt();
+            fluid.free_surface[i] = i % 2 == 0;
+            walls.p[i] = -(i as f64).cbrt();
+            walls.dry[i] = i == 3;
+            walls.f_marker[i] = x * 9.81;
+            walls.vel_div[i] = x * 0.5;
+            walls.vel_visc[i] = x * 0.25;
+            walls.wall_vel[i] = x * 0.125;
+        }
+        fluid.permute(&[4, 2, 0, 1, 3]);
+        State {
+            fluid,
+            walls,
+            time: 0.1 + 0.2,
+            step: 77,
+            dt: 1.0e-3 / 3.0,
+            f_max: 9.81,
+            nu_t: vec![1e-300, 0.0, -0.0, 2.0, 3.0],
+        }
+    }
+
+    #[test]
+    fn state_round_trip_is_bitwise() {
+        let s = sample();
+        let mut w = Writer::default();
+        encode_state(&mut w, &s);
+        let mut r = Reader::new(&w.bytes);
+        let back = decode_state::<2>(&mut r).unwrap();
+        r.finish("state").unwrap();
+        assert_eq!(format!("{s:?}"), format!("{back:?}"));
+        let mut again = Writer::default();
+        encode_state(&mut again, &back);
+        assert_eq!(w.bytes, again.bytes);
+    }
+
+    #[test]
+    fn every_truncation_is_an_error() {
+        let mut w = Writer::default();
+        encode_state(&mut w, &sample());
+        for cut in 0..w.bytes.len() {
+            assert!(decode_state::<2>(&mut Reader::new(&w.bytes[..cut])).is_err());
+        }
+    }
+
+    #[test]
+    fn tables_and_frames_round_trip() {
+        let mut t = CsvTable::new(&["t", "fx"]);
+        t.push_row(&[0.5, f64::NAN]);
+        let mut p = PvdCollection::new();
+        p.push(0.25, "fluid_000000.vtu");
+        let mut w = Writer::default();
+        encode_table(&mut w, &t);
+        encode_pvd(&mut w, &p);
+        let mut r = Reader::new(&w.bytes);
+        let cols = ["t".to_string(), "fx".to_string()];
+        let back = decode_table(&mut r, &cols, "forces").unwrap();
+        assert_eq!(back.to_csv(), t.to_csv());
+        assert_eq!(decode_pvd(&mut r).unwrap(), p);
+        let mut r = Reader::new(&w.bytes);
+        let err = decode_table(&mut r, &cols[..1], "forces").unwrap_err();
+        assert!(err.contains("this case writes"), "{err}");
+    }
+}

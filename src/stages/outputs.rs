@@ -1,0 +1,267 @@
+//! What the simulate driver keeps between steps besides the simulation state: the tables and
+//! frame list it rewrites, and its counters. All of it goes into a checkpoint, so a resumed run
+//! writes exactly what an uninterrupted one would.
+
+use crate::config::model::{Case, GaugeKind};
+use crate::io::binary::{Reader, Writer};
+use crate::io::state_codec::{decode_pvd, decode_table, encode_pvd, encode_table};
+use crate::io::{self, CsvTable, IoError, PvdCollection};
+use crate::isph::StepReport;
+use crate::simulation::Simulation;
+use std::path::{Path, PathBuf};
+
+/// The driver's counters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Counters {
+    /// Index of the next frame file.
+    pub frame: u64,
+    /// Simulated time of the next frame (0 before frame 0).
+    pub next_frame: f64,
+    /// Simulated time of the next checkpoint (infinite without `every_time`).
+    pub next_checkpoint: f64,
+    /// Pressure-solver iterations and unconverged solves so far.
+    pub iterations: u64,
+    pub unconverged: u64,
+    /// Whether the fixed-Δt warning was given.
+    pub warned_fixed: bool,
+    /// Wall-clock seconds of the run up to the checkpoint (summed over resumes).
+    pub wall_seconds: f64,
+}
+
+/// The output tables and frame list of a run, with the counters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outputs {
+    pub pvd: PvdCollection,
+    pub solver: CsvTable,
+    pub gauges: CsvTable,
+    pub forces: CsvTable,
+    pub counters: Counters,
+}
+
+const SOLVER_COLUMNS: [&str; 13] = [
+    "t",
+    "dt",
+    "alpha",
+    "iterations",
+    "residual",
+    "converged",
+    "density_error",
+    "u_max",
+    "dt_limit",
+    "wall_neighbors",
+    "wall_assembly",
+    "wall_solve",
+    "wall_rest",
+];
+
+fn gauge_columns(case: &Case) -> Vec<String> {
+    let mut cols = vec!["t".to_string()];
+    for g in &case.output.gauges {
+        match g.kind {
+            GaugeKind::Velocity => {
+                let axes: &[&str] = if case.dimension == 2 {
+                    &["x", "z"]
+                } else {
+                    &["x", "y", "z"]
+                };
+                cols.extend(axes.iter().map(|a| format!("{}_u{a}", g.name)));
+            }
+            _ => cols.push(g.name.clone()),
+        }
+    }
+    cols
+}
+
+fn force_columns(dim: usize) -> Vec<String> {
+    let axes: &[&str] = if dim == 2 {
+        &["x", "z"]
+    } else {
+        &["x", "y", "z"]
+    };
+    let mut c = vec!["t".to_string()];
+    for part in ["pressure", "viscous"] {
+        c.extend(axes.iter().map(|a| format!("walls_f{a}_{part}")));
+    }
+    c
+}
+
+/// The name of frame `k`, and the frame index of a file name.
+pub fn frame_name(k: u64) -> String {
+    format!("fluid_{k:06}.vtu")
+}
+
+pub fn frame_index(name: &str) -> Option<u64> {
+    name.strip_prefix("fluid_")?
+        .strip_suffix(".vtu")?
+        .parse()
+        .ok()
+}
+
+impl Outputs {
+    /// Empty tables for `case`, before frame 0.
+    pub fn new(case: &Case) -> Self {
+        Outputs {
+            pvd: PvdCollection::new(),
+            solver: CsvTable::new(&SOLVER_COLUMNS),
+            gauges: CsvTable::new(&gauge_columns(case)),
+            forces: CsvTable::new(&force_columns(case.dimension)),
+            counters: Counters {
+                frame: 0,
+                next_frame: 0.0,
+                next_checkpoint: case.simulate.checkpoint.every_time.unwrap_or(f64::INFINITY),
+                iterations: 0,
+                unconverged: 0,
+                warned_fixed: false,
+                wall_seconds: 0.0,
+            },
+        }
+    }
+
+    fn files(&self, dir: &Path) -> [(PathBuf, &CsvTable); 3] {
+        [
+            (dir.join("solver.csv"), &self.solver),
+            (dir.join("gauges.csv"), &self.gauges),
+            (dir.join("forces.csv"), &self.forces),
+        ]
+    }
+
+    /// Rewrite the frame list and the tables (each atomically).
+    pub fn flush(&self, dir: &Path) -> Result<(), IoError> {
+        self.pvd.write(&dir.join("fluid.pvd"))?;
+        for (path, table) in self.files(dir) {
+            table.write(&path)?;
+        }
+        Ok(())
+    }
+
+    /// One row of solver.csv for the step just taken.
+    pub fn push_step(&mut self, time: f64, rep: &StepReport) {
+        let t = &rep.times;
+        self.counters.iterations += rep.iterations as u64;
+        self.counters.unconverged += u64::from(!rep.converged);
+        self.solver.push_row(&[
+            time,
+            rep.dt,
+            rep.alpha,
+            rep.iterations as f64,
+            rep.residual,
+            if rep.converged { 1.0 } else { 0.0 },
+            rep.density_error,
+            rep.u_max,
+            rep.dt_limit,
+            t.neighbors,
+            t.assembly,
+            t.solve,
+            t.rest,
+        ]);
+    }
+
+    /// Gauge and force rows, the next frame file and the rewritten tables.
+    pub fn frame<const D: usize>(
+        &mut self,
+        case: &Case,
+        sim: &Simulation<D>,
+        dir: &Path,
+    ) -> Result<(), IoError> {
+        let time = sim.state.time;
+        let mut row = vec![time];
+        for g in &case.output.gauges {
+            row.extend(sim.gauge(g));
+        }
+        self.gauges.push_row(&row);
+        let f = sim.wall_force(|_| true);
+        let mut row = vec![time];
+        row.extend(f.pressure.iter());
+        row.extend(f.viscous.iter());
+        self.forces.push_row(&row);
+        let name = frame_name(self.counters.frame);
+        io::write_vtu(&dir.join(&name), &sim.state.fluid.point_cloud())?;
+        self.pvd.push(time, name);
+        self.counters.frame += 1;
+        let interval = case.output.frame_interval;
+        let c = &mut self.counters;
+        if interval > 0.0 {
+            while c.next_frame <= time + 1e-12 {
+                c.next_frame += interval;
+            }
+        } else {
+            c.next_frame = f64::INFINITY;
+        }
+        self.flush(dir)
+    }
+
+    pub fn encode(&self, w: &mut Writer) {
+        let Outputs {
+            pvd,
+            solver,
+            gauges,
+            forces,
+            counters,
+        } = self;
+        let Counters {
+            frame,
+            next_frame,
+            next_checkpoint,
+            iterations,
+            unconverged,
+            warned_fixed,
+            wall_seconds,
+        } = counters;
+        encode_pvd(w, pvd);
+        for t in [solver, gauges, forces] {
+            encode_table(w, t);
+        }
+        w.u64(*frame);
+        w.f64(*next_frame);
+        w.f64(*next_checkpoint);
+        w.u64(*iterations);
+        w.u64(*unconverged);
+        w.bool(*warned_fixed);
+        w.f64(*wall_seconds);
+    }
+
+    /// Decode what [`Outputs::encode`] wrote; the tables must have the columns `case` writes.
+    pub fn decode(r: &mut Reader, case: &Case) -> Result<Self, String> {
+        let fresh = Outputs::new(case);
+        let pvd = decode_pvd(r)?;
+        let solver = decode_table(r, fresh.solver.header(), "solver table")?;
+        let gauges = decode_table(r, fresh.gauges.header(), "gauge table")?;
+        let forces = decode_table(r, fresh.forces.header(), "force table")?;
+        let counters = Counters {
+            frame: r.u64("frame counter")?,
+            next_frame: r.f64("next frame time")?,
+            next_checkpoint: r.f64("next checkpoint time")?,
+            iterations: r.u64("iteration count")?,
+            unconverged: r.u64("unconverged count")?,
+            warned_fixed: r.bool("fixed-step warning flag")?,
+            wall_seconds: r.f64("wall seconds")?,
+        };
+        let listed = pvd.entries.len() as u64;
+        if listed != counters.frame {
+            return Err(format!(
+                "the frame list has {listed} entries for {} frames",
+                counters.frame
+            ));
+        }
+        Ok(Outputs {
+            pvd,
+            solver,
+            gauges,
+            forces,
+            counters,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_names_round_trip() {
+        assert_eq!(frame_name(12), "fluid_000012.vtu");
+        assert_eq!(frame_index("fluid_000012.vtu"), Some(12));
+        assert_eq!(frame_index("fluid.pvd"), None);
+        assert_eq!(frame_index("fluid_x.vtu"), None);
+    }
+}

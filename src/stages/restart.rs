@@ -1,0 +1,103 @@
+//! Checkpoints of the simulate stage: what goes in (state, tables, counters), when a resumed
+//! run may use one, and the roll-back of outputs written after it.
+
+use super::outputs::{frame_index, Outputs};
+use crate::config::model::Case;
+use crate::io::binary::{Reader, Writer};
+use crate::io::checkpoint::{self, CheckpointError, Header, Problem};
+use crate::io::state_codec::{decode_state, encode_state};
+use crate::io::IoError;
+use crate::isph::State;
+use std::path::{Path, PathBuf};
+
+/// Flush the outputs, then write a checkpoint of `state` and `out` (previous one kept).
+pub fn save<const D: usize>(
+    dir: &Path,
+    header: &Header,
+    state: &State<D>,
+    out: &Outputs,
+) -> Result<(), IoError> {
+    out.flush(dir)?;
+    let mut w = Writer::default();
+    encode_state(&mut w, state);
+    out.encode(&mut w);
+    checkpoint::save(dir, header, &w.bytes)
+}
+
+/// A checkpoint read back, and what was skipped to find it.
+pub struct Restored<const D: usize> {
+    pub state: State<D>,
+    pub outputs: Outputs,
+    pub path: PathBuf,
+    /// Newer checkpoints that could not be used, with why.
+    pub skipped: Vec<CheckpointError>,
+}
+
+fn decode<const D: usize>(payload: &[u8], case: &Case) -> Result<(State<D>, Outputs), String> {
+    let mut r = Reader::new(payload);
+    let state = decode_state::<D>(&mut r)?;
+    let outputs = Outputs::decode(&mut r, case)?;
+    r.finish("driver counters")?;
+    Ok((state, outputs))
+}
+
+/// The newest usable checkpoint of `dir` for the run `header`; `walls` is the number of wall
+/// particles the case builds (a checkpoint with another count belongs to another geometry).
+/// `Ok(None)` when there is no checkpoint at all; the error of the newest one when none is usable.
+pub fn load<const D: usize>(
+    dir: &Path,
+    header: &Header,
+    case: &Case,
+    walls: usize,
+) -> Result<Option<Restored<D>>, CheckpointError> {
+    let mut skipped = Vec::new();
+    for path in checkpoint::present(dir) {
+        let got = checkpoint::load(&path, header).and_then(|payload| {
+            let malformed = |m| CheckpointError {
+                path: path.clone(),
+                problem: Problem::Payload(m),
+            };
+            let (state, outputs) = decode::<D>(&payload, case).map_err(malformed)?;
+            if state.walls.len() != walls {
+                return Err(malformed(format!(
+                    "{} wall particles, the case builds {walls}",
+                    state.walls.len()
+                )));
+            }
+            Ok((state, outputs))
+        });
+        match got {
+            Ok((state, outputs)) => {
+                return Ok(Some(Restored {
+                    state,
+                    outputs,
+                    path,
+                    skipped,
+                }))
+            }
+            Err(e) => skipped.push(e),
+        }
+    }
+    match skipped.into_iter().next() {
+        Some(newest) => Err(newest),
+        None => Ok(None),
+    }
+}
+
+/// Remove the frames a run wrote after its checkpoint and rewrite the tables and the frame list
+/// as they were at the checkpoint. Fails if a frame the checkpoint lists is missing.
+pub fn roll_back(dir: &Path, out: &Outputs) -> anyhow::Result<()> {
+    for (_, name) in &out.pvd.entries {
+        let path = dir.join(name);
+        if !path.is_file() {
+            anyhow::bail!(
+                "cannot resume: {} (written before the checkpoint) is missing; rerun without --resume",
+                path.display()
+            );
+        }
+    }
+    let next = out.counters.frame;
+    super::prepare(dir, |name| frame_index(name).is_some_and(|k| k >= next))?;
+    out.flush(dir)?;
+    Ok(())
+}
