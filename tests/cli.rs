@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{exe, root, temp_dir};
+use common::{exe, root, solver_without_wall_times, temp_dir};
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -404,26 +404,6 @@ fn run_skips_an_up_to_date_stage() {
 }
 
 // 4. Reproducibility for a fixed thread count.
-
-/// solver.csv without its wall-time columns (`wall_*`).
-fn solver_without_wall_times(path: &Path) -> String {
-    let text = fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let keep: Vec<bool> = header.iter().map(|h| !h.starts_with("wall_")).collect();
-    assert!(keep.iter().any(|k| !k), "no wall_ columns in {header:?}");
-    std::iter::once(header.join(","))
-        .chain(lines.map(|l| {
-            l.split(',')
-                .zip(&keep)
-                .filter(|(_, k)| **k)
-                .map(|(v, _)| v)
-                .collect::<Vec<_>>()
-                .join(",")
-        }))
-        .collect::<Vec<_>>()
-        .join("\n")
-}
 
 fn frame_files(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = fs::read_dir(dir)

@@ -71,6 +71,10 @@ pub enum Problem {
     Threads { found: u32, expected: u32 },
     #[error("of other inputs (input hash {found:016x}, this case {expected:016x}): the case file or a --set override changed since it was written")]
     OtherCase { found: u64, expected: u64 },
+    #[error("not found: run without --resume (and with simulate.checkpoint in the case to write checkpoints)")]
+    Missing,
+    #[error("lists {0}, which is missing: rerun without --resume")]
+    MissingFrame(String),
     #[error("cannot read: {0}")]
     Read(String),
     #[error("malformed payload: {0}")]

@@ -84,16 +84,16 @@ pub fn load<const D: usize>(
     }
 }
 
-/// Remove the frames a run wrote after its checkpoint and rewrite the tables and the frame list
-/// as they were at the checkpoint. Fails if a frame the checkpoint lists is missing.
-pub fn roll_back(dir: &Path, out: &Outputs) -> anyhow::Result<()> {
+/// Remove the frames a run wrote after its checkpoint (`used`) and rewrite the tables and the
+/// frame list as they were then. Fails if a frame the checkpoint lists is missing.
+pub fn roll_back(dir: &Path, used: &Path, out: &Outputs) -> anyhow::Result<()> {
     for (_, name) in &out.pvd.entries {
-        let path = dir.join(name);
-        if !path.is_file() {
-            anyhow::bail!(
-                "cannot resume: {} (written before the checkpoint) is missing; rerun without --resume",
-                path.display()
-            );
+        if !dir.join(name).is_file() {
+            return Err(CheckpointError {
+                path: used.to_path_buf(),
+                problem: Problem::MissingFrame(dir.join(name).display().to_string()),
+            }
+            .into());
         }
     }
     let next = out.counters.frame;

@@ -7,9 +7,10 @@ use super::outputs::{frame_index, Outputs};
 use super::restart;
 use crate::config::model::Case;
 use crate::interrupt::{self, Interrupted};
-use crate::io::{self, checkpoint};
+use crate::io::checkpoint::{self, CheckpointError, Problem};
+use crate::io::{self};
 use crate::simulation::Simulation;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// What a finished run reports.
@@ -46,23 +47,26 @@ pub struct Options {
     pub resume_command: String,
 }
 
-/// The outputs of a resumed run, or `None` to start over.
+/// The outputs of a resumed run and the checkpoint it continues, or `None` to start over.
 fn restore<const D: usize>(
     case: &Case,
     dir: &Path,
     opt: &Options,
     sim: &mut Simulation<D>,
-) -> anyhow::Result<Option<Outputs>> {
+) -> anyhow::Result<Option<(Outputs, PathBuf)>> {
     if opt.resume == Resume::Never {
         return Ok(None);
     }
     let loaded = restart::load::<D>(dir, &opt.header, case, sim.state.walls.len());
     let r = match (loaded, opt.resume) {
         (Ok(Some(r)), _) => r,
-        (Ok(None), Resume::Required) => anyhow::bail!(
-            "cannot resume: no checkpoint in {} (run without --resume, with simulate.checkpoint set in the case)",
-            dir.display()
-        ),
+        (Ok(None), Resume::Required) => {
+            return Err(CheckpointError {
+                path: dir.join(checkpoint::SLOTS[1]),
+                problem: Problem::Missing,
+            }
+            .into())
+        }
         (Err(e), Resume::Required) => return Err(e.into()),
         (Ok(None), _) => return Ok(None),
         (Err(e), _) => {
@@ -82,7 +86,7 @@ fn restore<const D: usize>(
         );
     }
     sim.state = r.state;
-    Ok(Some(r.outputs))
+    Ok(Some((r.outputs, r.path)))
 }
 
 /// Run the simulate stage of `case` into `dir`.
@@ -96,7 +100,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
     );
     let restored = restore(case, dir, opt, &mut sim)?;
     match &restored {
-        Some(out) => restart::roll_back(dir, out)?,
+        Some((out, used)) => restart::roll_back(dir, used, out)?,
         None => super::prepare(dir, |name| {
             frame_index(name).is_some() || checkpoint::SLOTS.contains(&name)
         })?,
@@ -104,7 +108,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
     io::write_vtu(&dir.join("walls.vtu"), &walls.0)?;
     io::write_vtu(&dir.join("markers.vtu"), &walls.1)?;
     let mut out = match restored {
-        Some(out) => out,
+        Some((out, _)) => out,
         None => {
             let mut out = Outputs::new(case);
             out.frame(case, &sim, dir)?;

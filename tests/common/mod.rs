@@ -39,3 +39,23 @@ pub fn temp_dir(tag: &str) -> PathBuf {
 pub fn exe() -> &'static Path {
     Path::new(env!("CARGO_BIN_EXE_washout"))
 }
+
+/// solver.csv without its wall-time columns (`wall_*`).
+pub fn solver_without_wall_times(path: &Path) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let keep: Vec<bool> = header.iter().map(|h| !h.starts_with("wall_")).collect();
+    assert!(keep.iter().any(|k| !k), "no wall_ columns in {header:?}");
+    std::iter::once(header.join(","))
+        .chain(lines.map(|l| {
+            l.split(',')
+                .zip(&keep)
+                .filter(|(_, k)| **k)
+                .map(|(v, _)| v)
+                .collect::<Vec<_>>()
+                .join(",")
+        }))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
