@@ -221,3 +221,41 @@ fn pipeline_errors() {
         "{message}"
     );
 }
+
+#[test]
+fn checkpoint_settings_load() {
+    let case = load_case(
+        &fixture("good/dam_break_2d.yaml"),
+        &sets(&[
+            "simulate.checkpoint.every_time=0.05",
+            "simulate.checkpoint.every_wall_minutes=30",
+        ]),
+    )
+    .unwrap();
+    assert_eq!(case.simulate.checkpoint.every_time, Some(0.05));
+    assert_eq!(case.simulate.checkpoint.every_wall_minutes, Some(30.0));
+    let plain = load_case(&fixture("good/dam_break_2d.yaml"), &[]).unwrap();
+    assert_eq!(plain.simulate.checkpoint, Default::default());
+}
+
+/// Nested aliases that would expand to 10¹² values, and aliases nested 80 deep, are refused
+/// before they are expanded (tests/fuzz/corpus/config/regression_alias_*.yaml).
+#[test]
+fn alias_expansion_is_bounded() {
+    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz/corpus/config");
+    for (file, expected) in [
+        (
+            "regression_alias_bomb.yaml",
+            ":5: expected at most 100000 values",
+        ),
+        (
+            "regression_alias_depth.yaml",
+            ": expected at most 64 levels of nesting",
+        ),
+    ] {
+        let text = std::fs::read_to_string(corpus.join(file)).unwrap();
+        let err = washout::config::load_case_text(&text, Path::new(file), &[]).unwrap_err();
+        let msg = err.to_string();
+        assert!(msg.contains(expected), "{msg}");
+    }
+}

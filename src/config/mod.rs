@@ -27,7 +27,16 @@ use tree::{Node, Origin};
 
 /// Loads and validates a case file, with `--set` overrides applied before validation.
 pub fn load_case(path: &Path, overrides: &[Override]) -> Result<model::Case, ConfigError> {
-    let mut root = read_tree(path)?;
+    load_case_text(&read_text(path)?, path, overrides)
+}
+
+/// [`load_case`] of a case file's text; `path` is named in messages (and resolves nothing).
+pub fn load_case_text(
+    text: &str,
+    path: &Path,
+    overrides: &[Override],
+) -> Result<model::Case, ConfigError> {
+    let mut root = parse_tree(text, path)?;
     overrides::apply(&mut root, overrides)?;
     let blame = Blame {
         file: path,
@@ -68,12 +77,19 @@ pub fn load_pipeline(path: &Path) -> Result<model::Pipeline, ConfigError> {
     })
 }
 
-fn read_tree(path: &Path) -> Result<Node, ConfigError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
+fn read_text(path: &Path) -> Result<String, ConfigError> {
+    std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
         path: path.to_path_buf(),
         source,
-    })?;
-    tree::parse(&text).map_err(|e| ConfigError::Syntax {
+    })
+}
+
+fn read_tree(path: &Path) -> Result<Node, ConfigError> {
+    parse_tree(&read_text(path)?, path)
+}
+
+fn parse_tree(text: &str, path: &Path) -> Result<Node, ConfigError> {
+    tree::parse(text).map_err(|e| ConfigError::Syntax {
         location: Location::File {
             path: path.to_path_buf(),
             line: e.line,

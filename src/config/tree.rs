@@ -52,6 +52,24 @@ impl Node {
         Self { value, origin }
     }
 
+    /// Levels of sequences and mappings in this tree (0 for a scalar).
+    pub fn depth(&self) -> usize {
+        match &self.value {
+            Value::Scalar { .. } => 0,
+            Value::Seq(items) => 1 + items.iter().map(Node::depth).max().unwrap_or(0),
+            Value::Map(entries) => 1 + entries.iter().map(|e| e.value.depth()).max().unwrap_or(0),
+        }
+    }
+
+    /// The number of nodes in this tree.
+    pub fn count(&self) -> usize {
+        1 + match &self.value {
+            Value::Scalar { .. } => 0,
+            Value::Seq(items) => items.iter().map(Node::count).sum(),
+            Value::Map(entries) => entries.iter().map(|e| e.value.count()).sum(),
+        }
+    }
+
     /// Marks this node and everything below it as coming from override `index`.
     pub fn mark_override(&mut self, index: usize) {
         self.origin = Origin::Override(index);
@@ -111,6 +129,12 @@ pub fn parse(text: &str) -> Result<Node, SyntaxError> {
     Ok(builder.root.unwrap_or_else(|| Node::null(Origin::Line(1))))
 }
 
+/// Largest number of nodes a document may expand to (aliases counted at every use), so that a
+/// few lines of nested aliases cannot exhaust memory.
+pub const MAX_NODES: usize = 100_000;
+/// Deepest nesting of sequences and mappings (deeper trees would exhaust the stack).
+pub const MAX_DEPTH: usize = 64;
+
 enum Frame {
     Seq(Vec<Node>),
     Map(Vec<Entry>, Option<(String, Origin)>),
@@ -122,11 +146,34 @@ struct Builder {
     anchors: HashMap<usize, Node>,
     root: Option<Node>,
     documents: usize,
+    nodes: usize,
 }
 
 impl Builder {
     fn event(&mut self, event: Event<'_>, span: Span) -> Result<(), SyntaxError> {
         let origin = Origin::Line(span.start.line());
+        let too = |message: String| SyntaxError {
+            line: Some(span.start.line()),
+            message,
+        };
+        let below = match &event {
+            Event::Alias(id) => self.anchors.get(id).map_or(0, Node::depth),
+            _ => 0,
+        };
+        if self.stack.len() + below > MAX_DEPTH {
+            return Err(too(format!(
+                "expected at most {MAX_DEPTH} levels of nesting"
+            )));
+        }
+        self.nodes += match &event {
+            Event::Alias(id) => self.anchors.get(id).map_or(1, Node::count),
+            _ => 1,
+        };
+        if self.nodes > MAX_NODES {
+            return Err(too(format!(
+                "expected at most {MAX_NODES} values (aliases counted at every use)"
+            )));
+        }
         match event {
             Event::DocumentStart(..) => {
                 self.documents += 1;

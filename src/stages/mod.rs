@@ -3,8 +3,8 @@
 //! configuration and the code version) matches the one its last complete run recorded.
 //! This is the only code that knows the file names in outputs/.
 
-mod outputs;
-mod restart;
+pub(crate) mod outputs;
+pub(crate) mod restart;
 pub mod simulate;
 
 use std::path::{Path, PathBuf};

@@ -33,7 +33,11 @@ pub struct Restored<const D: usize> {
     pub skipped: Vec<CheckpointError>,
 }
 
-fn decode<const D: usize>(payload: &[u8], case: &Case) -> Result<(State<D>, Outputs), String> {
+/// The state and outputs of a checkpoint payload.
+pub(crate) fn decode<const D: usize>(
+    payload: &[u8],
+    case: &Case,
+) -> Result<(State<D>, Outputs), String> {
     let mut r = Reader::new(payload);
     let state = decode_state::<D>(&mut r)?;
     let outputs = Outputs::decode(&mut r, case)?;
