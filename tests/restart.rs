@@ -88,9 +88,9 @@ fn frames(dir: &Path) -> usize {
 
 /// Start a run and return it once a checkpoint exists and two more frames were written after
 /// it, so that the kill leaves frames and rows to roll back.
-fn start_and_wait(cwd: &Path, out: &str) -> Child {
+fn start_and_wait(cwd: &Path, out: &str, extra: &[&str]) -> Child {
     let dir = stage(cwd, out);
-    let mut child = command(cwd, out, &[])
+    let mut child = command(cwd, out, extra)
         .stderr(Stdio::piped())
         .spawn()
         .expect("cannot start washout");
@@ -151,7 +151,7 @@ fn assert_same_outputs(b: &Path) {
 fn sigkill_then_resume_is_bitwise_identical() {
     reference();
     let dir = temp_dir("restart-kill");
-    let mut child = start_and_wait(&dir, "b");
+    let mut child = start_and_wait(&dir, "b", &[]);
     child.kill().unwrap();
     child.wait().unwrap();
     let b = stage(&dir, "b");
@@ -165,7 +165,7 @@ fn sigkill_then_resume_is_bitwise_identical() {
 fn sigint_writes_a_checkpoint_and_the_printed_command_resumes() {
     reference();
     let dir = temp_dir("restart-sigint");
-    let child = start_and_wait(&dir, "b");
+    let child = start_and_wait(&dir, "b", &[]);
     // SAFETY: kill(2) on our own child's pid.
     assert_eq!(unsafe { libc::kill(child.id() as i32, libc::SIGINT) }, 0);
     let o = child.wait_with_output().unwrap();
@@ -182,11 +182,32 @@ fn sigint_writes_a_checkpoint_and_the_printed_command_resumes() {
     assert_same_outputs(&stage(&dir, "b"));
 }
 
+/// Checkpoints by wall-clock time (every 0.12 s) instead of simulated time: when checkpoints are
+/// written is not an input of the results, so the resume matches the reference as well.
+#[test]
+fn wall_clock_checkpoints_resume_identically() {
+    reference();
+    let dir = temp_dir("restart-wall");
+    let wall = [
+        "--set",
+        "simulate.checkpoint.every_time=100",
+        "--set",
+        "simulate.checkpoint.every_wall_minutes=0.002",
+    ];
+    let mut child = start_and_wait(&dir, "b", &wall);
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let mut args = vec!["--resume"];
+    args.extend(wall);
+    run_ok(command(&dir, "b", &args));
+    assert_same_outputs(&stage(&dir, "b"));
+}
+
 #[test]
 fn run_after_a_kill_resumes_by_itself() {
     reference();
     let dir = temp_dir("restart-run");
-    let mut child = start_and_wait(&dir, "b");
+    let mut child = start_and_wait(&dir, "b", &[]);
     child.kill().unwrap();
     child.wait().unwrap();
     fs::write(

@@ -88,6 +88,11 @@ pub fn load<const D: usize>(
     }
 }
 
+/// A temporary file of an atomic write that a killed run left behind (`io::atomic::temp_path`).
+pub fn is_temporary(name: &str) -> bool {
+    name.contains(".tmp-")
+}
+
 /// Remove the frames a run wrote after its checkpoint (`used`) and rewrite the tables and the
 /// frame list as they were then. Fails if a frame the checkpoint lists is missing.
 pub fn roll_back(dir: &Path, used: &Path, out: &Outputs) -> anyhow::Result<()> {
@@ -101,7 +106,9 @@ pub fn roll_back(dir: &Path, used: &Path, out: &Outputs) -> anyhow::Result<()> {
         }
     }
     let next = out.counters.frame;
-    super::prepare(dir, |name| frame_index(name).is_some_and(|k| k >= next))?;
+    super::prepare(dir, |name| {
+        frame_index(name).is_some_and(|k| k >= next) || is_temporary(name)
+    })?;
     out.flush(dir)?;
     Ok(())
 }

@@ -102,7 +102,9 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
     match &restored {
         Some((out, used)) => restart::roll_back(dir, used, out)?,
         None => super::prepare(dir, |name| {
-            frame_index(name).is_some() || checkpoint::SLOTS.contains(&name)
+            frame_index(name).is_some()
+                || checkpoint::SLOTS.contains(&name)
+                || restart::is_temporary(name)
         })?,
     }
     io::write_vtu(&dir.join("walls.vtu"), &walls.0)?;
