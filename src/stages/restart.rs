@@ -42,6 +42,16 @@ pub(crate) fn decode<const D: usize>(
     let state = decode_state::<D>(&mut r)?;
     let outputs = Outputs::decode(&mut r, case)?;
     r.finish("driver counters")?;
+    let finite = |x: &crate::Vector<D>| x.iter().all(|c| c.is_finite());
+    if !(state.dt > 0.0 && state.dt.is_finite() && state.time.is_finite()) {
+        return Err(format!(
+            "time {} and time step {} are not a running simulation's",
+            state.time, state.dt
+        ));
+    }
+    if let Some(i) = state.fluid.pos.iter().position(|x| !finite(x)) {
+        return Err(format!("fluid particle {i} has a non-finite position"));
+    }
     Ok((state, outputs))
 }
 
