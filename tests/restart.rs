@@ -182,6 +182,27 @@ fn sigint_writes_a_checkpoint_and_the_printed_command_resumes() {
     assert_same_outputs(&stage(&dir, "b"));
 }
 
+#[test]
+fn sigterm_stops_like_sigint() {
+    let dir = temp_dir("restart-sigterm");
+    let child = start_and_wait(&dir, "b", &[]);
+    let before = fs::metadata(stage(&dir, "b").join("checkpoint.bin"))
+        .unwrap()
+        .modified()
+        .unwrap();
+    // SAFETY: kill(2) on our own child's pid.
+    assert_eq!(unsafe { libc::kill(child.id() as i32, libc::SIGTERM) }, 0);
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{}", describe(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.starts_with("interrupted at t = "), "{err}");
+    let after = fs::metadata(stage(&dir, "b").join("checkpoint.bin"))
+        .unwrap()
+        .modified()
+        .unwrap();
+    assert!(after > before, "no checkpoint written on SIGTERM");
+}
+
 /// Checkpoints by wall-clock time (every 0.12 s) instead of simulated time: when checkpoints are
 /// written is not an input of the results, so the resume matches the reference as well.
 #[test]
