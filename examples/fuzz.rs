@@ -4,7 +4,8 @@
 //!
 //! Runs the corpus of `tests/fuzz/corpus/<target>/` and ITERATIONS mutations (default 10⁶),
 //! prints what it found, writes any panicking or slow input to `tests/fuzz/found/<target>/`
-//! (move it into the corpus once fixed) and exits 1 if there was any. Single allocations above
+//! (move it into the corpus once fixed) and exits 1 if there was any. With
+//! `WASHOUT_FUZZ_SLOWEST=DIR` the slowest input of each target is written to DIR. Single allocations above
 //! 256 MiB are refused, which aborts the run with the size.
 
 use std::path::Path;
@@ -44,6 +45,11 @@ fn main() {
             let path = found.join(format!("seed{seed}-{k}"));
             std::fs::write(&path, input).expect("write finding");
             println!("  {why}: {}", path.display());
+        }
+        if let Some(dir) = std::env::var_os("WASHOUT_FUZZ_SLOWEST") {
+            let path = Path::new(&dir).join(format!("{}-slowest", t.name));
+            std::fs::write(&path, &report.slowest_input).expect("write slowest input");
+            println!("  slowest input: {}", path.display());
         }
         clean &= report.clean();
     }

@@ -25,6 +25,7 @@ pub struct Report {
     /// Inputs slower than the limit (the first few).
     pub slow: Vec<(Vec<u8>, Duration)>,
     pub slowest: Duration,
+    pub slowest_input: Vec<u8>,
     pub elapsed: Duration,
 }
 
@@ -65,7 +66,10 @@ pub fn run(
         let outcome = panic::catch_unwind(AssertUnwindSafe(|| (target.run)(input)));
         let took = t.elapsed();
         report.inputs += 1;
-        report.slowest = report.slowest.max(took);
+        if took > report.slowest {
+            report.slowest = took;
+            report.slowest_input = input.to_vec();
+        }
         if let Err(payload) = outcome {
             report.panic_count += 1;
             if report.panics.len() < KEEP {
