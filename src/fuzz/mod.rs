@@ -36,7 +36,7 @@ impl Report {
 
     pub fn summary(&self, name: &str) -> String {
         format!(
-            "fuzz {name}: {} inputs in {:.1} s, {} panics, {} slower than the limit, slowest {:.2} ms",
+            "fuzz {name}: {} inputs in {:.1} s, {} panics, {} slower than the limit, slowest {:.2} ms CPU",
             self.inputs,
             self.elapsed.as_secs_f64(),
             self.panic_count,
@@ -48,8 +48,20 @@ impl Report {
 
 const KEEP: usize = 5;
 
+/// CPU time of the calling thread: what an input costs, unaffected by other processes taking
+/// the cores (wall time on a shared machine flagged 20 ms inputs as 2 s "hangs").
+fn thread_cpu_time() -> Duration {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes the timespec it is given.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
 /// Run `target` on every corpus entry, then on `mutations` mutated inputs (deterministic for a
-/// seed). An input slower than `limit` counts as a hang.
+/// seed). An input taking more than `limit` of CPU time counts as a hang.
 pub fn run(
     target: &Target,
     corpus: &[Vec<u8>],
@@ -62,9 +74,9 @@ pub fn run(
     let hook = panic::take_hook();
     panic::set_hook(Box::new(|_| {}));
     let once = |input: &[u8], report: &mut Report| {
-        let t = Instant::now();
+        let t = thread_cpu_time();
         let outcome = panic::catch_unwind(AssertUnwindSafe(|| (target.run)(input)));
-        let took = t.elapsed();
+        let took = thread_cpu_time().saturating_sub(t);
         report.inputs += 1;
         if took > report.slowest {
             report.slowest = took;
