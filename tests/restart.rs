@@ -362,7 +362,8 @@ fn a_corrupt_newest_checkpoint_falls_back_to_the_previous_one() {
     let o = run_ok(command(&dir, "b", &["--resume"]));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(
-        err.contains("checkpoint.bin: checksum mismatch") && err.contains("using the previous one"),
+        err.contains("checkpoint.bin: checksum mismatch")
+            && err.contains("using an older checkpoint"),
         "{err}"
     );
     assert_same_outputs(&b);

@@ -7,8 +7,8 @@ use super::outputs::{frame_index, Outputs};
 use super::restart;
 use crate::config::model::Case;
 use crate::interrupt::{self, Interrupted};
+use crate::io;
 use crate::io::checkpoint::{self, CheckpointError, Problem};
-use crate::io::{self};
 use crate::simulation::Simulation;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -75,7 +75,7 @@ fn restore<const D: usize>(
         }
     };
     for e in &r.skipped {
-        eprintln!("warning: {e}; using the previous one");
+        eprintln!("warning: {e}; using an older checkpoint");
     }
     if opt.progress {
         println!(
