@@ -122,3 +122,43 @@ pub fn roll_back(dir: &Path, used: &Path, out: &Outputs) -> anyhow::Result<()> {
     out.flush(dir)?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn case() -> Case {
+        let text = include_str!("../../cases/hydrostatic_2d.yaml");
+        crate::config::load_case_text(text, Path::new("hydrostatic_2d.yaml"), &[]).unwrap()
+    }
+
+    fn encode(state: &State<2>, out: &Outputs) -> Vec<u8> {
+        let mut w = Writer::default();
+        encode_state(&mut w, state);
+        out.encode(&mut w);
+        w.bytes
+    }
+
+    #[test]
+    fn a_payload_that_is_no_running_simulation_is_refused() {
+        let payload = include_bytes!(
+            "../../tests/fuzz/corpus/checkpoint_payload/hydrostatic_2d_d0.2.payload"
+        );
+        let case = case();
+        let (state, out) = decode::<2>(payload, &case).unwrap();
+        assert!(!state.fluid.is_empty() && state.step > 0);
+        assert_eq!(encode(&state, &out), payload);
+        let mut bad = state.clone();
+        bad.dt = f64::NAN;
+        let err = decode::<2>(&encode(&bad, &out), &case).err().unwrap();
+        assert!(err.contains("time step NaN"), "{err}");
+        let mut bad = state.clone();
+        bad.fluid.pos[3][1] = f64::INFINITY;
+        let err = decode::<2>(&encode(&bad, &out), &case).err().unwrap();
+        assert_eq!(err, "fluid particle 3 has a non-finite position");
+        let mut more = encode(&state, &out);
+        more.push(0);
+        let err = decode::<2>(&more, &case).err().unwrap();
+        assert!(err.contains("1 unexpected bytes"), "{err}");
+    }
+}
