@@ -234,7 +234,7 @@ mod tests {
             walls.push(-x, Vector::<2>::new(0.0, 1.0), 0.01 * i as f64, i as u16);
             fluid.p[i] = (i as f64).sqrt();
             fluid.free_surface[i] = i % 2 == 0;
-            walls.p[i] = -(i as f64).cbrt();
+            walls.p[i] = -(i as f64) / 7.0;
             walls.dry[i] = i == 3;
             walls.f_marker[i] = x * 9.81;
             walls.vel_div[i] = x * 0.5;
@@ -265,6 +265,25 @@ mod tests {
         let mut again = Writer::default();
         encode_state(&mut again, &back);
         assert_eq!(w.bytes, again.bytes);
+    }
+
+    /// The layout is pinned to the format version: a change of the encoding (a field added to a
+    /// set, say) fails here until `checkpoint::FORMAT_VERSION` is bumped and the pin updated, so
+    /// that older checkpoints are refused by version instead of misread.
+    #[test]
+    fn layout_is_pinned_to_the_format_version() {
+        let mut w = Writer::default();
+        encode_state(&mut w, &sample());
+        let pin = (
+            crate::io::checkpoint::FORMAT_VERSION,
+            w.bytes.len(),
+            crate::io::binary::fnv1a(&w.bytes),
+        );
+        assert_eq!(
+            pin,
+            (1, 1146, 0x5d57_3f95_80f0_db19),
+            "layout changed: bump FORMAT_VERSION and update this pin"
+        );
     }
 
     #[test]
