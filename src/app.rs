@@ -2,28 +2,28 @@
 
 use crate::cli::{Cli, Command};
 use crate::config::{self, model::Case, ConfigError};
-use crate::stages::{self, simulate, voxelize};
+use crate::stages::{self, simulate, simulate::Resume, voxelize};
 use anyhow::Context;
 use std::path::Path;
 
-/// Exit code of an error: 2 invalid input, 3 numerical blow-up, 4 output I/O, 1 otherwise.
+/// Exit code of an error: 2 invalid input (case, mesh or checkpoint), 3 numerical blow-up,
+/// 4 output I/O, 130 interrupted by SIGINT/SIGTERM (after writing a checkpoint), 1 otherwise.
 pub fn exit_code(e: &anyhow::Error) -> i32 {
     use crate::stages::voxelize::VoxelizeError;
-    if e.downcast_ref::<ConfigError>().is_some()
+    let voxelize = e.downcast_ref::<VoxelizeError>();
+    if e.downcast_ref::<crate::interrupt::Interrupted>().is_some() {
+        crate::interrupt::EXIT_CODE
+    } else if e.downcast_ref::<ConfigError>().is_some()
         || e.downcast_ref::<crate::scenario::SetupError>().is_some()
-        || matches!(
-            e.downcast_ref::<VoxelizeError>(),
-            Some(VoxelizeError::Setup(_))
-        )
+        || e.downcast_ref::<crate::io::checkpoint::CheckpointError>()
+            .is_some()
+        || matches!(voxelize, Some(VoxelizeError::Setup(_)))
     {
         2
     } else if e.downcast_ref::<crate::isph::BlowUpError>().is_some() {
         3
     } else if e.downcast_ref::<crate::io::IoError>().is_some()
-        || matches!(
-            e.downcast_ref::<VoxelizeError>(),
-            Some(VoxelizeError::Io(_))
-        )
+        || matches!(voxelize, Some(VoxelizeError::Io(_)))
     {
         4
     } else {
@@ -51,6 +51,26 @@ fn is_case_file(path: &Path) -> bool {
     std::fs::read_to_string(path)
         .map(|t| t.lines().any(|l| l.starts_with("dimension:")))
         .unwrap_or(false)
+}
+
+/// The command line that continues an interrupted run: the same arguments, with `--resume` for
+/// `simulate` (`run` resumes by itself).
+fn resume_command(cli: &Cli) -> String {
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    if matches!(cli.command, Command::Simulate { resume: false, .. }) {
+        args.push("--resume".into());
+    }
+    let quote = |a: String| {
+        if a.is_empty() || a.contains(|c: char| c.is_whitespace() || "'\"$`\\".contains(c)) {
+            format!("'{}'", a.replace('\'', "'\\''"))
+        } else {
+            a
+        }
+    };
+    std::iter::once("washout".to_string())
+        .chain(args.into_iter().map(quote))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// Whether a stage must run: not when its last complete run had the same input hash (unless
@@ -101,23 +121,23 @@ fn voxelize_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Re
     Ok(())
 }
 
-fn simulate_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
+fn simulate_stage(case: &Case, out: &Path, cli: &Cli, resume: Resume) -> anyhow::Result<()> {
     let dir = stages::stage_dir(out, &case.name, "simulate");
     // Results are identical only for a fixed thread count, so it is an input of the stage.
-    let hash = stages::fnv1a(
-        format!(
-            "{case:?}{}{}",
-            env!("CARGO_PKG_VERSION"),
-            rayon::current_num_threads()
-        )
-        .as_bytes(),
-    );
-    if !begin_stage("simulate", &dir, hash, cli, force)? {
+    // When checkpoints are written does not change them, so it is not.
+    let mut key = case.clone();
+    key.simulate.checkpoint = Default::default();
+    let threads = rayon::current_num_threads();
+    let hash = stages::fnv1a(format!("{key:?}{}{threads}", env!("CARGO_PKG_VERSION")).as_bytes());
+    if !begin_stage("simulate", &dir, hash, cli, resume != Resume::IfPossible)? {
         return Ok(());
     }
     let opt = simulate::Options {
         progress: !cli.quiet,
         verbose: cli.verbose,
+        resume,
+        header: crate::io::checkpoint::Header::current(case.dimension, hash, threads),
+        resume_command: resume_command(cli),
     };
     let s = match case.dimension {
         2 => simulate::run::<2>(case, &dir, &opt)?,
@@ -162,7 +182,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                         voxelize_stage(&case, &cli.out, &cli, false)?
                     }
                     config::model::StageName::Simulate => {
-                        simulate_stage(&case, &cli.out, &cli, false)?
+                        simulate_stage(&case, &cli.out, &cli, Resume::IfPossible)?
                     }
                 }
             }
@@ -172,9 +192,14 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             let case = config::load_case(file, &overrides)?;
             voxelize_stage(&case, &cli.out, &cli, true)
         }
-        Command::Simulate { file } => {
+        Command::Simulate { file, resume } => {
             let case = config::load_case(file, &overrides)?;
-            simulate_stage(&case, &cli.out, &cli, true)
+            let resume = if *resume {
+                Resume::Required
+            } else {
+                Resume::Never
+            };
+            simulate_stage(&case, &cli.out, &cli, resume)
         }
         Command::Check { file } => {
             let case = if is_case_file(file) {

@@ -1,4 +1,4 @@
-//! Command line (clap): `washout run|voxelize|simulate|check|calibrate|bench` with global `--out`,
+//! Command line (clap): `washout run|voxelize|simulate [--resume]|check|calibrate|bench` with global `--out`,
 //! `--threads`, `--set PATH=VALUE`, `-v/-q`.
 
 use clap::{Parser, Subcommand};
@@ -40,7 +40,12 @@ pub enum Command {
     /// Run the voxelize stage of one case file: wall particles, markers, surfaces, summary.
     Voxelize { file: PathBuf },
     /// Run the simulate stage of one case file.
-    Simulate { file: PathBuf },
+    Simulate {
+        file: PathBuf,
+        /// Continue from the newest valid checkpoint of an interrupted run.
+        #[arg(long)]
+        resume: bool,
+    },
     /// Validate a pipeline or case file and print what it will cost, without running it.
     Check { file: PathBuf },
     /// Sweep the density-relaxation α on a still tank started from a jittered lattice.

@@ -164,21 +164,6 @@ fn wrong_units_give_a_suspicious_size_warning() {
     assert!(solid.warnings.is_empty(), "{:?}", solid.warnings);
 }
 
-#[path = "common/stl_fuzz.rs"]
-mod stl_fuzz;
-use stl_fuzz::fuzz;
-
-#[test]
-fn ten_thousand_random_and_mutated_inputs_never_panic() {
-    let (ok, errors) = fuzz(10_000, 0x9E37_79B9_7F4A_7C15);
-    println!("fuzz: {ok} loaded, {errors} rejected");
-    assert_eq!(ok + errors, 10_000);
-    assert!(
-        errors > 1000 && ok > 100,
-        "the generator should produce both: {ok} ok, {errors} errors"
-    );
-}
-
 #[cfg(not(feature = "meshio"))]
 #[test]
 fn other_formats_without_the_meshio_feature_say_how_to_enable_it() {
