@@ -228,8 +228,12 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             println!("{text}");
             Ok(())
         }
-        Command::Bench { d0, duration } => {
-            println!("{}", crate::bench::run(d0, *duration)?);
+        Command::Bench {
+            d0,
+            duration,
+            repeat,
+        } => {
+            println!("{}", crate::bench::run(d0, *duration, *repeat, &overrides)?);
             Ok(())
         }
     }

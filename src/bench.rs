@@ -59,20 +59,44 @@ pub fn measure<const D: usize>(label: &str, case: &Case, duration: f64) -> anyho
     })
 }
 
-pub fn table(samples: &[Sample]) -> String {
+/// The runs of one case: the median run by wall time, and the spread of the wall times.
+pub struct Repeated {
+    pub median: Sample,
+    pub min_wall: f64,
+    pub max_wall: f64,
+    pub runs: usize,
+}
+
+fn median_of(mut runs: Vec<Sample>) -> Repeated {
+    runs.sort_by(|a, b| a.wall.total_cmp(&b.wall));
+    let (min_wall, max_wall) = (runs[0].wall, runs[runs.len() - 1].wall);
+    let n = runs.len();
+    Repeated {
+        median: runs.swap_remove(n / 2),
+        min_wall,
+        max_wall,
+        runs: n,
+    }
+}
+
+pub fn table(rows: &[Repeated]) -> String {
     let mut out = String::from(
-        "| case | particles | steps | wall s per simulated s | particle-steps/s | neighbours | assembly | solve | rest | mean iterations | peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| case | particles | steps | wall s per simulated s (median) | spread (min–max wall s) | particle-steps/s | neighbours | assembly | solve | rest | mean iterations | peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
-    for s in samples {
+    for r in rows {
+        let s = &r.median;
         let t = &s.times;
         let total = (t.neighbors + t.assembly + t.solve + t.rest).max(1e-12);
         let pct = |x: f64| format!("{:.0} %", 100.0 * x / total);
         out.push_str(&format!(
-            "| {} | {} | {} | {:.2} | {:.3e} | {} | {} | {} | {} | {:.1} | {:.0} |\n",
+            "| {} | {} | {} | {:.2} | {:.2}–{:.2} ({} runs) | {:.3e} | {} | {} | {} | {} | {:.1} | {:.0} |\n",
             s.label,
             s.particles,
             s.steps,
             s.wall / s.simulated,
+            r.min_wall,
+            r.max_wall,
+            r.runs,
             s.particles as f64 * s.steps as f64 / s.wall,
             pct(t.neighbors),
             pct(t.assembly),
@@ -85,29 +109,83 @@ pub fn table(samples: &[Sample]) -> String {
     out
 }
 
-pub fn run(d0s: &[f64], duration: f64) -> anyhow::Result<String> {
-    let mut samples = Vec::new();
+/// One benchmark case: its label, case file, dimension and overrides.
+struct Job {
+    label: String,
+    case: Case,
+    dimension: usize,
+}
+
+/// Every case `repeat` times, round-robin (so the machine's load drifts over all cases alike),
+/// reporting the median run of each. `overrides` apply to every case (e.g. a preconditioner).
+pub fn run(
+    d0s: &[f64],
+    duration: f64,
+    repeat: usize,
+    overrides: &[config::Override],
+) -> anyhow::Result<String> {
+    let mut jobs = Vec::new();
     for &d0 in d0s {
-        let set = config::parse_override(&format!("resolution.d0={d0}"))?;
-        let case = config::load_case(Path::new("cases/dam_break_2d.yaml"), &[set])?;
-        samples.push(measure::<2>(
-            &format!("dam_break_2d d0={d0}"),
-            &case,
-            duration,
-        )?);
-        eprintln!(
-            "{}",
-            table(&samples[samples.len() - 1..])
-                .lines()
-                .last()
-                .unwrap_or("")
-        );
+        let mut sets = overrides.to_vec();
+        sets.push(config::parse_override(&format!("resolution.d0={d0}"))?);
+        jobs.push(Job {
+            label: format!("dam_break_2d d0={d0}"),
+            case: config::load_case(Path::new("cases/dam_break_2d.yaml"), &sets)?,
+            dimension: 2,
+        });
     }
-    let case = config::load_case(Path::new("cases/hydrostatic_3d.yaml"), &[])?;
-    samples.push(measure::<3>("hydrostatic_3d", &case, duration)?);
+    jobs.push(Job {
+        label: "hydrostatic_3d".into(),
+        case: config::load_case(Path::new("cases/hydrostatic_3d.yaml"), overrides)?,
+        dimension: 3,
+    });
+    let mut runs: Vec<Vec<Sample>> = jobs.iter().map(|_| Vec::new()).collect();
+    for round in 0..repeat.max(1) {
+        for (job, out) in jobs.iter().zip(runs.iter_mut()) {
+            let s = match job.dimension {
+                2 => measure::<2>(&job.label, &job.case, duration)?,
+                _ => measure::<3>(&job.label, &job.case, duration)?,
+            };
+            eprintln!(
+                "run {}: {}: {:.2} wall s per simulated s",
+                round + 1,
+                job.label,
+                s.wall / s.simulated
+            );
+            out.push(s);
+        }
+    }
+    let rows: Vec<Repeated> = runs.into_iter().map(median_of).collect();
     Ok(format!(
-        "simulated {duration} s per run, {} threads\n{}",
+        "simulated {duration} s per run, {} threads, median of {} runs\n{}",
         rayon::current_num_threads(),
-        table(&samples)
+        repeat.max(1),
+        table(&rows)
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(wall: f64) -> Sample {
+        Sample {
+            label: format!("{wall}"),
+            particles: 1,
+            steps: 1,
+            simulated: 1.0,
+            wall,
+            times: PhaseTimes::default(),
+            iterations: 0.0,
+            peak_mb: 0.0,
+        }
+    }
+
+    #[test]
+    fn the_median_run_and_the_spread() {
+        let r = median_of(vec![sample(3.0), sample(1.0), sample(7.0)]);
+        assert_eq!(r.median.wall, 3.0);
+        assert_eq!((r.min_wall, r.max_wall, r.runs), (1.0, 7.0, 3));
+        assert_eq!(median_of(vec![sample(2.0)]).median.wall, 2.0);
+    }
 }

@@ -70,5 +70,8 @@ pub enum Command {
         /// Simulated seconds per run.
         #[arg(long, default_value_t = 0.1)]
         duration: f64,
+        /// Runs per case (round-robin); the table reports the median.
+        #[arg(long, default_value_t = 3)]
+        repeat: usize,
     },
 }

@@ -727,3 +727,43 @@ fn output_file_that_cannot_be_replaced() {
     assert!(!stage.join("stage.json").exists());
     assert!(!stage.join("fluid.pvd").exists());
 }
+
+/// A fixed Δt above the stability limit of a step is reported once, naming the step, the Δt
+/// and the limit; a fixed Δt below it is not.
+#[test]
+fn fixed_time_step_above_the_limit_is_warned_once() {
+    let dir = temp_dir("cli-fixed-dt");
+    let case = root().join("cases/dam_break_2d.yaml");
+    let run = |dt: &str| {
+        let fixed = format!("simulate.time_step.fixed={dt}");
+        let args = [
+            "simulate",
+            case.to_str().unwrap(),
+            "--out",
+            "out",
+            "--set",
+            "resolution.d0=0.1",
+            "--set",
+            "simulate.end_time=0.1",
+            "--set",
+            &fixed,
+        ];
+        stderr(&washout(&dir, &args))
+    };
+    // d₀ = 0.1, h = 0.15, at rest: the limit is min(0.25 √(h/g) = 0.031 s, time_step.max =
+    // 0.01 s) = 0.01 s.
+    let above = run("0.05");
+    let warnings: Vec<&str> = above
+        .lines()
+        .filter(|l| l.contains("warning: step"))
+        .collect();
+    assert_eq!(warnings.len(), 1, "{above}");
+    assert!(
+        warnings[0].contains(
+            "warning: step 1: the fixed Δt 5.000e-2 s exceeds the stability limit 1.000e-2 s"
+        ),
+        "{above}"
+    );
+    let below = run("0.005");
+    assert!(!below.contains("warning: step"), "{below}");
+}

@@ -135,7 +135,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
             Err(e) => break Err(e),
         };
         if !rep.converged {
-            bar.println(format!(
+            warn(&bar, opt.progress, format!(
                 "warning: step {}: pressure solve did not converge ({} iterations, relative residual {:.2e} > {:.1e})",
                 sim.state.step, rep.iterations, rep.residual, case.simulate.solver.tolerance
             ));
@@ -143,7 +143,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
         if let Some(fixed) = case.simulate.time_step.fixed {
             if fixed > rep.dt_limit && !out.counters.warned_fixed {
                 out.counters.warned_fixed = true;
-                bar.println(format!(
+                warn(&bar, opt.progress, format!(
                     "warning: step {}: the fixed Δt {fixed:.3e} s exceeds the stability limit {:.3e} s (CFL/viscous/force)",
                     sim.state.step, rep.dt_limit
                 ));
@@ -198,6 +198,16 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
         mean_iterations: c.iterations as f64 / steps.max(1) as f64,
         unconverged_solves: c.unconverged,
     })
+}
+
+/// A warning above the progress bar, or on stderr where the bar is not drawn (not a terminal:
+/// logs, pipes, CI), so that it is never lost; nothing with `-q`.
+fn warn(bar: &indicatif::ProgressBar, show: bool, msg: String) {
+    match (show, bar.is_hidden()) {
+        (false, _) => {}
+        (true, true) => eprintln!("{msg}"),
+        (true, false) => bar.println(msg),
+    }
 }
 
 fn progress_bar(show: bool, end: f64) -> indicatif::ProgressBar {
