@@ -611,22 +611,20 @@ fn blow_up(msg: &str) -> (u64, f64, String) {
     )
 }
 
-fn dam_break_blow_up(tag: &str, sets: &[&str]) -> (String, PathBuf) {
-    let dir = temp_dir(tag);
+/// `simulate` of the dam break at d₀ = 0.1 in `dir` with `flags` and `--set` overrides.
+fn dam_break_coarse(dir: &Path, flags: &[&str], sets: &[&str]) -> Output {
     let case = root().join("cases/dam_break_2d.yaml");
-    let mut args = vec![
-        "-q",
-        "simulate",
-        case.to_str().unwrap(),
-        "--out",
-        "out",
-        "--set",
-        "resolution.d0=0.1",
-    ];
-    for s in sets {
+    let mut args: Vec<&str> = flags.to_vec();
+    args.extend(["simulate", case.to_str().unwrap(), "--out", "out"]);
+    for s in ["resolution.d0=0.1"].iter().chain(sets) {
         args.extend(["--set", s]);
     }
-    let msg = fails(&washout(&dir, &args), 3);
+    washout(dir, &args)
+}
+
+fn dam_break_blow_up(tag: &str, sets: &[&str]) -> (String, PathBuf) {
+    let dir = temp_dir(tag);
+    let msg = fails(&dam_break_coarse(&dir, &["-q"], sets), 3);
     let stage = dir.join("out/dam_break_2d/simulate");
     assert!(
         !stage.join("stage.json").exists(),
@@ -733,22 +731,13 @@ fn output_file_that_cannot_be_replaced() {
 #[test]
 fn fixed_time_step_above_the_limit_is_warned_once() {
     let dir = temp_dir("cli-fixed-dt");
-    let case = root().join("cases/dam_break_2d.yaml");
     let run = |dt: &str| {
         let fixed = format!("simulate.time_step.fixed={dt}");
-        let args = [
-            "simulate",
-            case.to_str().unwrap(),
-            "--out",
-            "out",
-            "--set",
-            "resolution.d0=0.1",
-            "--set",
-            "simulate.end_time=0.1",
-            "--set",
-            &fixed,
-        ];
-        stderr(&washout(&dir, &args))
+        stderr(&dam_break_coarse(
+            &dir,
+            &[],
+            &["simulate.end_time=0.1", &fixed],
+        ))
     };
     // d₀ = 0.1, h = 0.15, at rest: the limit is min(0.25 √(h/g) = 0.031 s, time_step.max =
     // 0.01 s) = 0.01 s.
