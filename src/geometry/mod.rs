@@ -17,7 +17,7 @@ mod transform;
 pub use checks::PLAUSIBLE_SIZE;
 pub use mesh::MeshSolid;
 pub use sdf::{Shape, Solids};
-pub use section::{Section, Segment};
+pub use section::{Section, SectionMass, Segment};
 pub use transform::{Placement, Units};
 
 use std::path::{Path, PathBuf};

@@ -14,6 +14,41 @@ pub struct Segment {
     pub normal: [f64; 2],
 }
 
+/// Mass properties of a 2D section per unit depth (kg/m, m, kg·m²/m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionMass {
+    pub area: f64,
+    pub mass_per_depth: f64,
+    /// Centroid (x, z).
+    pub centre: [f64; 2],
+    /// Moment of inertia about the y axis through the centroid, per unit depth.
+    pub inertia_y_per_depth: f64,
+}
+
+impl SectionMass {
+    /// The same properties of equal square cells of side d₀ centred on `points` (x, z): the
+    /// particle estimate; each cell adds its own m d₀²/6 about its centre.
+    pub fn of_cells(points: &[[f64; 2]], d0: f64, density: f64) -> Self {
+        let n = points.len() as f64;
+        let m = density * d0 * d0;
+        let mut c = [0.0; 2];
+        for p in points {
+            c[0] += p[0] / n;
+            c[1] += p[1] / n;
+        }
+        let inertia: f64 = points
+            .iter()
+            .map(|p| m * ((p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) + d0 * d0 / 6.0))
+            .sum();
+        SectionMass {
+            area: n * d0 * d0,
+            mass_per_depth: n * m,
+            centre: c,
+            inertia_y_per_depth: inertia,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {
     pub y: f64,
@@ -116,18 +151,48 @@ impl Section {
         best
     }
 
+    /// The segments as counter-clockwise edges (outward normal on their right).
+    fn ccw_edges(&self) -> impl Iterator<Item = ([f64; 2], [f64; 2])> + '_ {
+        self.segments.iter().map(|s| {
+            let d = [s.b[0] - s.a[0], s.b[1] - s.a[1]];
+            let right = [d[1], -d[0]];
+            if right[0] * s.normal[0] + right[1] * s.normal[1] >= 0.0 {
+                (s.a, s.b)
+            } else {
+                (s.b, s.a)
+            }
+        })
+    }
+
     /// Enclosed area by the shoelace formula over the oriented segments.
     pub fn area(&self) -> f64 {
-        self.segments
-            .iter()
-            .map(|s| {
-                // Orient each segment counter-clockwise: outward normal on its right.
-                let d = [s.b[0] - s.a[0], s.b[1] - s.a[1]];
-                let right = [d[1], -d[0]];
-                let sign = (right[0] * s.normal[0] + right[1] * s.normal[1]).signum();
-                sign * 0.5 * (s.a[0] * s.b[1] - s.b[0] * s.a[1])
-            })
+        self.ccw_edges()
+            .map(|(a, b)| 0.5 * (a[0] * b[1] - b[0] * a[1]))
             .sum()
+    }
+
+    /// Mass properties per unit depth (along y) of the section of the given density, by
+    /// Green's theorem over the edges (the polygon moments of Steger 1996): area, centroid
+    /// (x, z) and the moment of inertia about the y axis through the centroid,
+    /// ρ ∫ (x² + z²) dA − ρ A |c|².
+    pub fn mass_properties(&self, density: f64) -> SectionMass {
+        let (mut area, mut cx, mut cz, mut ixx, mut izz) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for (a, b) in self.ccw_edges() {
+            let c = a[0] * b[1] - b[0] * a[1];
+            area += 0.5 * c;
+            cx += (a[0] + b[0]) * c / 6.0;
+            cz += (a[1] + b[1]) * c / 6.0;
+            izz += (a[0] * a[0] + a[0] * b[0] + b[0] * b[0]) * c / 12.0;
+            ixx += (a[1] * a[1] + a[1] * b[1] + b[1] * b[1]) * c / 12.0;
+        }
+        let centre = [cx / area, cz / area];
+        let polar = ixx + izz - area * (centre[0] * centre[0] + centre[1] * centre[1]);
+        SectionMass {
+            area,
+            mass_per_depth: density * area,
+            centre,
+            inertia_y_per_depth: density * polar,
+        }
     }
 
     /// Bounding box (x, z) of the section.
@@ -171,5 +236,41 @@ mod tests {
         // Conservative next to its acute corners: a chord from the slanted side to the top.
         let t = trapezoid.thinnest();
         assert!(t > 0.02 && t <= 0.05 + 1e-12, "{t}");
+    }
+
+    #[test]
+    fn section_mass_properties_match_a_rectangle_exactly_and_a_fine_cell_sum() {
+        let rect = section(generate::girder_rect_model());
+        let (lo, hi) = rect.bounds();
+        let (b, h) = (hi[0] - lo[0], hi[1] - lo[1]);
+        let m = rect.mass_properties(2500.0);
+        let exact_inertia = 2500.0 * b * h * (b * b + h * h) / 12.0;
+        assert!((m.mass_per_depth - 2500.0 * b * h).abs() < 1e-9);
+        assert!((m.centre[0] - 0.5 * (lo[0] + hi[0])).abs() < 1e-12);
+        assert!((m.centre[1] - 0.5 * (lo[1] + hi[1])).abs() < 1e-12);
+        assert!((m.inertia_y_per_depth / exact_inertia - 1.0).abs() < 1e-12);
+        // The trapezoid against an independent cell sum at d₀ = height/400 (cell error O(d₀)).
+        let trapezoid = section(generate::girder_trapezoid_model());
+        let (lo, hi) = trapezoid.bounds();
+        let d0 = (hi[1] - lo[1]) / 400.0;
+        let mut cells = Vec::new();
+        let mut x = lo[0] + 0.37 * d0;
+        while x < hi[0] {
+            let mut z = lo[1] + 0.61 * d0;
+            while z < hi[1] {
+                if trapezoid.contains([x, z]) {
+                    cells.push([x, z]);
+                }
+                z += d0;
+            }
+            x += d0;
+        }
+        let exact = trapezoid.mass_properties(2500.0);
+        let sum = SectionMass::of_cells(&cells, d0, 2500.0);
+        let size = hi[0] - lo[0];
+        assert!((sum.mass_per_depth / exact.mass_per_depth - 1.0).abs() < 5e-3);
+        assert!((sum.centre[0] - exact.centre[0]).abs() < 5e-3 * size);
+        assert!((sum.centre[1] - exact.centre[1]).abs() < 5e-3 * size);
+        assert!((sum.inertia_y_per_depth / exact.inertia_y_per_depth - 1.0).abs() < 5e-3);
     }
 }

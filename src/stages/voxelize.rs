@@ -8,7 +8,7 @@
 //! deterministic), so it does not read `particles.bin` yet (#4).
 
 use crate::config::model::{Case, Solid};
-use crate::geometry::{mass, Shape};
+use crate::geometry::{mass, SectionMass, Shape};
 use crate::io::{self, IoError};
 use crate::isph::Params;
 use crate::scenario::{self, SetupError};
@@ -47,13 +47,18 @@ fn mass_report<const D: usize>(case: &Case, k: usize, lattice: &Lattice<D>) -> O
         _ => (pad(&m.solid.lo), pad(&m.solid.hi)),
     };
     let inside = voxelize::filled(&shape, lattice, &(lo.add_scalar(-d0)), &(hi.add_scalar(d0)));
-    if D == 2 {
-        let area = m.section.as_ref().map(|s| s.area()).unwrap_or(0.0);
-        let particles = inside.len() as f64 * d0 * d0;
+    if let (2, Some(section)) = (D, &m.section) {
+        let exact = section.mass_properties(m.density);
+        let cells: Vec<[f64; 2]> = inside.iter().map(|p| [p[0], p[D - 1]]).collect();
+        let sum = SectionMass::of_cells(&cells, d0, m.density);
+        let per_depth = |s: &SectionMass| {
+            json!({"area_m2": s.area, "mass_kg_per_m": s.mass_per_depth, "centre_xz_m": s.centre,
+            "inertia_y_kg_m2_per_m": s.inertia_y_per_depth})
+        };
         return Some(
-            json!({"walls_index": k, "file": m.file.display().to_string(),
-            "section_area_m2": {"mesh": area, "particles": particles},
-            "relative_difference": (particles - area) / area}),
+            json!({"walls_index": k, "file": m.file.display().to_string(), "density_kg_m3": m.density,
+            "section": {"mesh": per_depth(&exact), "particles": per_depth(&sum)},
+            "relative_difference_mass": (sum.mass_per_depth - exact.mass_per_depth) / exact.mass_per_depth}),
         );
     }
     let exact = m.solid.mass_properties(m.density);
