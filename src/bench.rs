@@ -81,7 +81,7 @@ fn median_of(mut runs: Vec<Sample>) -> Repeated {
 
 pub fn table(rows: &[Repeated]) -> String {
     let mut out = String::from(
-        "| case | particles | steps | wall s per simulated s (median) | spread (min–max wall s) | particle-steps/s | neighbours | assembly | solve | rest | mean iterations | peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| case | particles | steps | wall s per simulated s (median) | spread (min–max) | particle-steps/s | neighbours | assembly | solve | rest | mean iterations | peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let s = &r.median;
@@ -94,8 +94,8 @@ pub fn table(rows: &[Repeated]) -> String {
             s.particles,
             s.steps,
             s.wall / s.simulated,
-            r.min_wall,
-            r.max_wall,
+            r.min_wall / s.simulated,
+            r.max_wall / s.simulated,
             r.runs,
             s.particles as f64 * s.steps as f64 / s.wall,
             pct(t.neighbors),
