@@ -23,7 +23,11 @@ fn a_2d_case_slices_the_girder_and_builds_its_shell() {
     let Solid::Mesh(wall) = &case.walls[1] else {
         panic!("expected a mesh wall")
     };
-    let section = wall.section.as_ref().expect("a 2D case slices the mesh");
+    let section = wall
+        .geometry
+        .section
+        .as_ref()
+        .expect("a 2D case slices the mesh");
     // Upside-down trapezoid: (0.10 + 0.06)/2 × 0.05 m².
     assert!(
         (section.area() - 0.004).abs() < 1e-9,
@@ -66,9 +70,13 @@ fn a_3d_case_places_the_mm_girder_and_builds_its_shell() {
         panic!("expected a mesh wall")
     };
     // 8.6 m wide in mm × 0.001 (units) × 0.01 (scale) = 0.086 m, centred at x = 0.15.
-    assert!((wall.solid.hi[0] - wall.solid.lo[0] - 0.086).abs() < 1e-9);
-    assert!(((wall.solid.hi[0] + wall.solid.lo[0]) / 2.0 - 0.15).abs() < 1e-9);
-    assert!(wall.solid.warnings.is_empty(), "{:?}", wall.solid.warnings);
+    assert!((wall.geometry.solid.hi[0] - wall.geometry.solid.lo[0] - 0.086).abs() < 1e-9);
+    assert!(((wall.geometry.solid.hi[0] + wall.geometry.solid.lo[0]) / 2.0 - 0.15).abs() < 1e-9);
+    assert!(
+        wall.geometry.solid.warnings.is_empty(),
+        "{:?}",
+        wall.geometry.solid.warnings
+    );
     let (_, walls, _) = scenario::build::<3>(&case, 3.0 * case.resolution.d0).expect("builds");
     assert!((0..walls.len()).any(|w| walls.solid[w] == 1));
 }
@@ -165,7 +173,7 @@ fn markers_of_particles_at_a_reentrant_edge_reflect_through_the_edge() {
 /// fluid of the other side; without it such pairs exist (so the test can fail).
 #[test]
 fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
-    use washout::config::model::MeshWall;
+    use washout::config::model::{MeshGeometry, MeshWall};
     use washout::isph::{Neighborhood, Params};
     let mut case = load_case(&fixture("mesh_girder_2d.yaml"), &[]).expect("loads");
     let (top, bottom) = (0.31, 0.30);
@@ -173,12 +181,14 @@ fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
     let solid = Arc::new(MeshSolid::from_mesh(plate, Path::new("plate.stl"), "m").expect("valid"));
     let section = washout::geometry::Section::slice(&solid, 0.0).expect("cut");
     case.walls[1] = Solid::Mesh(MeshWall {
-        file: "plate.stl".into(),
-        placement: Placement::default(),
+        geometry: MeshGeometry {
+            file: "plate.stl".into(),
+            placement: Placement::default(),
+            solid,
+            section: Some(Arc::new(section)),
+        },
         fill: false,
         density: 7850.0,
-        solid,
-        section: Some(Arc::new(section)),
     });
     case.fluid.regions[0].max[1] = 0.45;
     case.fluid.regions[0].carve = true;

@@ -83,7 +83,7 @@ fn bounding_box(dim: usize, fluid: &model::Fluid, walls: &[model::Solid]) -> (Ve
                 Some((min.clone(), max.clone()))
             }
             model::Solid::Plane { .. } => None,
-            model::Solid::Mesh(mesh) => Some(mesh_box(mesh, dim)),
+            model::Solid::Mesh(mesh) => Some(mesh.geometry.bounds(dim)),
         }));
     for (min, max) in boxes {
         for k in 0..dim {
@@ -92,17 +92,6 @@ fn bounding_box(dim: usize, fluid: &model::Fluid, walls: &[model::Solid]) -> (Ve
         }
     }
     (lo, hi)
-}
-
-/// A mesh's bounding box in the case's components (2D: x, z of its section).
-fn mesh_box(mesh: &model::MeshWall, dim: usize) -> (Vec<f64>, Vec<f64>) {
-    match &mesh.section {
-        Some(section) if dim == 2 => {
-            let (lo, hi) = section.bounds();
-            (lo.to_vec(), hi.to_vec())
-        }
-        _ => (mesh.solid.lo.to_vec(), mesh.solid.hi.to_vec()),
-    }
 }
 
 fn regions_inside(fluid: &model::Fluid, min: &[f64], max: &[f64]) -> Checked<()> {

@@ -1,17 +1,18 @@
-//! The `mesh` wall kind: a mesh file with its units and placement, loaded and checked here so
-//! that every problem with it is reported at its YAML key and line.
+//! The `mesh` key of a wall or a fluid region: a mesh file with its units and placement, loaded
+//! and checked here so that every problem with it is reported at its YAML key and line.
 
 use super::check::{real_or, vector, Checked, Issue, Range, Unit};
-use super::model::MeshWall;
+use super::model::{MeshGeometry, MeshWall};
 use super::path::YamlPath;
 use super::raw;
 use crate::geometry::{MeshSolid, Placement, Section, Units};
 use std::path::Path;
 
+use std::sync::Arc;
+
 /// Density of a solid for its mass properties when the case gives none [kg/m³]: reinforced
 /// concrete.
 pub const DEFAULT_DENSITY: f64 = 2500.0;
-use std::sync::Arc;
 
 fn triple(v: Option<&raw::Vector>, path: &YamlPath, unit: Unit) -> Checked<[f64; 3]> {
     match v {
@@ -23,7 +24,52 @@ fn triple(v: Option<&raw::Vector>, path: &YamlPath, unit: Unit) -> Checked<[f64;
     }
 }
 
-pub fn mesh(raw: &raw::Mesh, path: &YamlPath, dim: usize, case_file: &Path) -> Checked<MeshWall> {
+/// A mesh wall: the geometry, filled or a shell, and its density.
+pub fn wall(raw: &raw::Mesh, path: &YamlPath, dim: usize, case_file: &Path) -> Checked<MeshWall> {
+    Ok(MeshWall {
+        geometry: geometry(raw, path, dim, case_file)?,
+        fill: raw.fill.unwrap_or(false),
+        density: real_or(
+            raw.density.as_ref(),
+            DEFAULT_DENSITY,
+            &path.key("density"),
+            Range::POSITIVE,
+            Unit::Density,
+        )?,
+    })
+}
+
+/// The mesh of a fluid region: the geometry only; `fill` and `density` belong to walls.
+pub fn region(
+    raw: &raw::Mesh,
+    path: &YamlPath,
+    dim: usize,
+    case_file: &Path,
+) -> Checked<MeshGeometry> {
+    for (key, given) in [
+        ("fill", raw.fill.is_some()),
+        ("density", raw.density.is_some()),
+    ] {
+        if given {
+            return Err(Issue::new(
+                &path.key(key),
+                format!(
+                    "{key} is for mesh walls only: a fluid region's mesh is filled with water \
+                     of fluid.density"
+                ),
+            ));
+        }
+    }
+    geometry(raw, path, dim, case_file)
+}
+
+/// Load, place and check the mesh file (and slice it in 2D).
+fn geometry(
+    raw: &raw::Mesh,
+    path: &YamlPath,
+    dim: usize,
+    case_file: &Path,
+) -> Checked<MeshGeometry> {
     let units = match raw.units.as_deref() {
         None => Units::Metre,
         Some(name) => Units::parse(name).ok_or_else(|| {
@@ -85,17 +131,9 @@ pub fn mesh(raw: &raw::Mesh, path: &YamlPath, dim: usize, case_file: &Path) -> C
     } else {
         None
     };
-    Ok(MeshWall {
+    Ok(MeshGeometry {
         file,
         placement,
-        fill: raw.fill.unwrap_or(false),
-        density: real_or(
-            raw.density.as_ref(),
-            DEFAULT_DENSITY,
-            &path.key("density"),
-            Range::POSITIVE,
-            Unit::Density,
-        )?,
         solid: Arc::new(solid),
         section,
     })

@@ -13,6 +13,7 @@ pub mod model;
 mod overrides;
 mod path;
 mod raw;
+mod region;
 mod scalar;
 mod simulate;
 mod tree;

@@ -51,14 +51,17 @@ pub struct Fluid {
     pub regions: Vec<Region>,
 }
 
-/// An axis-aligned box of water with an initial velocity.
+/// Water with an initial velocity: an axis-aligned box, or the inside of a closed mesh.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Region {
+    /// The box, or the mesh's bounding box (2D: of its section).
     pub min: Vec<f64>,
     pub max: Vec<f64>,
     pub velocity: Vec<f64>,
-    /// Fill around the solids inside the box instead of rejecting a box that overlaps them.
+    /// Fill around the solids inside the region instead of rejecting a region that overlaps them.
     pub carve: bool,
+    /// The closed mesh whose inside (signed distance < 0) is the water; None for a box.
+    pub mesh: Option<MeshGeometry>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -77,30 +80,39 @@ pub enum Solid {
     Mesh(MeshWall),
 }
 
-/// A mesh solid: where it came from, how it is placed, and the checked geometry.
-#[derive(Debug, Clone)]
-pub struct MeshWall {
+/// A mesh file: where it came from, how it is placed, and the checked geometry (a mesh wall
+/// or a mesh fluid region).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshGeometry {
     /// The mesh file, resolved relative to the case file's folder.
     pub file: PathBuf,
     pub placement: crate::geometry::Placement,
-    /// Fill the solid with wall particles (PMS bodies) instead of a shell one support thick.
-    pub fill: bool,
-    /// The solid's density [kg/m³] for its mass properties (default 2500, reinforced concrete).
-    pub density: f64,
     pub solid: std::sync::Arc<crate::geometry::MeshSolid>,
     /// The cross-section at y = `slice_y` (2D cases only).
     pub section: Option<std::sync::Arc<crate::geometry::Section>>,
 }
 
-impl PartialEq for MeshWall {
-    fn eq(&self, other: &Self) -> bool {
-        self.file == other.file
-            && self.placement == other.placement
-            && self.fill == other.fill
-            && self.density == other.density
-            && self.solid == other.solid
-            && self.section == other.section
+impl MeshGeometry {
+    /// The bounding box in the case's components (2D: x, z of the section).
+    pub fn bounds(&self, dim: usize) -> (Vec<f64>, Vec<f64>) {
+        match &self.section {
+            Some(section) if dim == 2 => {
+                let (lo, hi) = section.bounds();
+                (lo.to_vec(), hi.to_vec())
+            }
+            _ => (self.solid.lo.to_vec(), self.solid.hi.to_vec()),
+        }
     }
+}
+
+/// A mesh solid: the geometry and what the wall does with it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshWall {
+    pub geometry: MeshGeometry,
+    /// Fill the solid with wall particles (PMS bodies) instead of a shell one support thick.
+    pub fill: bool,
+    /// The solid's density [kg/m³] for its mass properties (default 2500, reinforced concrete).
+    pub density: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -85,11 +85,13 @@ pub struct Fluid {
     pub regions: Vec<Region>,
 }
 
+/// One fluid region: `min` and `max` (a box) or `mesh` (checked by the validator).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Region {
-    pub min: Vector,
-    pub max: Vector,
+    pub min: Option<Vector>,
+    pub max: Option<Vector>,
+    pub mesh: Option<Mesh>,
     pub velocity: Option<Vector>,
     pub carve: Option<bool>,
 }

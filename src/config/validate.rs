@@ -42,7 +42,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
             ))
         }
     };
-    let fluid = fluid(&raw.fluid, &root.key("fluid"), dimension)?;
+    let fluid = fluid(&raw.fluid, &root.key("fluid"), dimension, file)?;
     let walls = raw
         .walls
         .iter()
@@ -79,7 +79,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
     })
 }
 
-fn fluid(raw: &raw::Fluid, path: &YamlPath, dim: usize) -> Checked<model::Fluid> {
+fn fluid(raw: &raw::Fluid, path: &YamlPath, dim: usize, file: &Path) -> Checked<model::Fluid> {
     let at = |key: &str| path.key(key);
     let body_force = match &raw.body_force {
         Some(v) => vector(v, &at("body_force"), dim, Unit::Acceleration)?,
@@ -95,20 +95,7 @@ fn fluid(raw: &raw::Fluid, path: &YamlPath, dim: usize) -> Checked<model::Fluid>
         .regions
         .iter()
         .enumerate()
-        .map(|(i, region)| {
-            let path = at("regions").index(i);
-            let (min, max) = bounds(&region.min, &region.max, &path, dim)?;
-            let velocity = match &region.velocity {
-                Some(v) => vector(v, &path.key("velocity"), dim, Unit::Speed)?,
-                None => vec![0.0; dim],
-            };
-            Ok(model::Region {
-                min,
-                max,
-                velocity,
-                carve: region.carve.unwrap_or(false),
-            })
-        })
+        .map(|(i, region)| super::region::region(region, &at("regions").index(i), dim, file))
         .collect::<Checked<Vec<_>>>()?;
     Ok(model::Fluid {
         density: real_or(
@@ -166,7 +153,7 @@ fn solid(raw: &raw::Wall, path: &YamlPath, dim: usize, file: &Path) -> Checked<m
                 "expected exactly one of: tank, box, plane, mesh",
             ));
         }
-        return super::mesh::mesh(mesh, &path.key("mesh"), dim, file).map(model::Solid::Mesh);
+        return super::mesh::wall(mesh, &path.key("mesh"), dim, file).map(model::Solid::Mesh);
     }
     match (&raw.tank, &raw.r#box, &raw.plane) {
         (Some(tank), None, None) => {

@@ -5,7 +5,7 @@
 //! Meshes answer the same question through [`MeshSolid`] (3D) and [`Section`] (2D).
 
 use super::{MeshSolid, Section};
-use crate::config::model::Solid;
+use crate::config::model::{MeshGeometry, Solid};
 use crate::particles::NO_SIDE;
 use crate::Vector;
 use std::sync::Arc;
@@ -81,10 +81,15 @@ impl<const D: usize> Shape<D> {
                 point: v(point),
                 normal: v(normal).normalize(),
             },
-            Solid::Mesh(wall) => match &wall.section {
-                Some(section) if D == 2 => Shape::Section(section.clone()),
-                _ => Shape::Mesh(wall.solid.clone()),
-            },
+            Solid::Mesh(wall) => Self::from_mesh(&wall.geometry),
+        }
+    }
+
+    /// A mesh's shape: its section in 2D, the solid in 3D.
+    pub fn from_mesh(mesh: &MeshGeometry) -> Self {
+        match &mesh.section {
+            Some(section) if D == 2 => Shape::Section(section.clone()),
+            _ => Shape::Mesh(mesh.solid.clone()),
         }
     }
 

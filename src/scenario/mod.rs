@@ -1,10 +1,11 @@
-//! Initial scene: fluid particles on the case lattice inside the water regions, and wall
+//! Initial scene: fluid particles on the case lattice inside the water regions (boxes, or the
+//! inside of a closed mesh: signed distance < 0), and wall
 //! particles on the same lattice inside the solids (paper §3.1: "wall particle is placed on a
 //! grid-like structure with equally spaced in a solid boundary"), as many layers as the kernel
 //! support needs, each with its distance, normal and virtual marker.
 
 use crate::config::model::Case;
-use crate::geometry::Solids;
+use crate::geometry::{Shape, Solids};
 use crate::particles::{FluidSet, WallSet};
 use crate::voxelize::{self, Lattice};
 use crate::Vector;
@@ -75,11 +76,15 @@ pub fn build<const D: usize>(
     let tol = 1e-9 * d0;
     for (ri, region) in case.fluid.regions.iter().enumerate() {
         let vel = v(&region.velocity);
+        let within = region.mesh.as_ref().map(Shape::<D>::from_mesh);
         for idx in lattice.points_in(&v(&region.min), &v(&region.max)) {
+            let x = lattice.point(&idx);
+            if within.as_ref().is_some_and(|m| m.distance(&x).0 >= 0.0) {
+                continue;
+            }
             if !seen.insert(idx) {
                 continue;
             }
-            let x = lattice.point(&idx);
             if let Some((s, _, k)) = solids.distance(&x) {
                 if s < -tol && !region.carve {
                     return Err(err(format!(

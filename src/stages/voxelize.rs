@@ -39,28 +39,23 @@ fn mass_report<const D: usize>(case: &Case, k: usize, lattice: &Lattice<D>) -> O
     let shape = Shape::<D>::from_config(&case.walls[k]);
     let d0 = case.resolution.d0;
     let pad = |v: &[f64]| Vector::<D>::from_fn(|i, _| v[i]);
-    let (lo, hi) = match &m.section {
-        Some(s) if D == 2 => {
-            let (lo, hi) = s.bounds();
-            (pad(&lo), pad(&hi))
-        }
-        _ => (pad(&m.solid.lo), pad(&m.solid.hi)),
-    };
+    let (lo, hi) = m.geometry.bounds(D);
+    let (lo, hi) = (pad(&lo), pad(&hi));
     let inside = voxelize::filled(&shape, lattice, &(lo.add_scalar(-d0)), &(hi.add_scalar(d0)));
     if D == 2 {
-        let area = m.section.as_ref().map(|s| s.area()).unwrap_or(0.0);
+        let area = m.geometry.section.as_ref().map(|s| s.area()).unwrap_or(0.0);
         let particles = inside.len() as f64 * d0 * d0;
         return Some(
-            json!({"walls_index": k, "file": m.file.display().to_string(),
+            json!({"walls_index": k, "file": m.geometry.file.display().to_string(),
             "section_area_m2": {"mesh": area, "particles": particles},
             "relative_difference": (particles - area) / area}),
         );
     }
-    let exact = m.solid.mass_properties(m.density);
+    let exact = m.geometry.solid.mass_properties(m.density);
     let points: Vec<[f64; 3]> = inside.iter().map(|p| [p[0], p[1], p[2]]).collect();
     let sum = mass::point_mass_properties(&points, d0, m.density);
     Some(
-        json!({"walls_index": k, "file": m.file.display().to_string(), "density_kg_m3": m.density,
+        json!({"walls_index": k, "file": m.geometry.file.display().to_string(), "density_kg_m3": m.density,
         "mesh": json_mass(&exact), "particles": json_mass(&sum),
         "relative_difference_mass": (sum.mass - exact.mass) / exact.mass}),
     )
@@ -93,7 +88,10 @@ pub fn run<const D: usize>(case: &Case, dir: &Path) -> Result<Summary, VoxelizeE
     io::write_vtu(&dir.join("markers.vtu"), &walls.marker_cloud())?;
     for (k, w) in case.walls.iter().enumerate() {
         if let Solid::Mesh(m) = w {
-            io::write_vtp(&dir.join(format!("surface_{k}.vtp")), &m.solid.mesh)?;
+            io::write_vtp(
+                &dir.join(format!("surface_{k}.vtp")),
+                &m.geometry.solid.mesh,
+            )?;
         }
     }
     let write_seconds = start.elapsed().as_secs_f64() - seconds - mass_seconds;

@@ -17,12 +17,16 @@ pub fn sizes(case: &Case) -> Vec<(usize, f64, f64)> {
         .iter()
         .enumerate()
         .filter_map(|(k, w)| match w {
-            Solid::Mesh(m) => Some(match (&m.section, case.dimension) {
+            Solid::Mesh(m) => Some(match (&m.geometry.section, case.dimension) {
                 (Some(section), 2) => {
                     let (lo, hi) = section.bounds();
                     (k, section.thinnest(), hi[1] - lo[1])
                 }
-                _ => (k, m.solid.thinnest(), m.solid.hi[2] - m.solid.lo[2]),
+                _ => (
+                    k,
+                    m.geometry.solid.thinnest(),
+                    m.geometry.solid.hi[2] - m.geometry.solid.lo[2],
+                ),
             }),
             _ => None,
         })
@@ -59,10 +63,11 @@ pub fn advice(case: &Case) -> (Vec<String>, Vec<String>) {
     for w in &case.walls {
         if let Solid::Mesh(m) = w {
             warnings.extend(
-                m.solid
+                m.geometry
+                    .solid
                     .warnings
                     .iter()
-                    .map(|s| format!("{}: {s}", m.file.display())),
+                    .map(|s| format!("{}: {s}", m.geometry.file.display())),
             );
         }
     }
