@@ -94,7 +94,7 @@ fn begin_stage(name: &str, dir: &Path, hash: u64, cli: &Cli, force: bool) -> any
 
 fn voxelize_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
     let dir = stages::stage_dir(out, &case.name, "voxelize");
-    let hash = stages::fnv1a(format!("{case:?}{}", env!("CARGO_PKG_VERSION")).as_bytes());
+    let hash = stages::handoff::voxelize_hash(case);
     if !begin_stage("voxelize", &dir, hash, cli, force)? {
         return Ok(());
     }
@@ -127,8 +127,19 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, resume: Resume) -> anyhow:
     // When checkpoints are written does not change them, so it is not.
     let mut key = case.clone();
     key.simulate.checkpoint = Default::default();
+    // The voxelize stage's particles, when used, are an input too (by their file's checksum).
     let threads = rayon::current_num_threads();
-    let hash = stages::fnv1a(format!("{key:?}{}{threads}", env!("CARGO_PKG_VERSION")).as_bytes());
+    let particles = stages::handoff::Source::find(case, out)?;
+    let from_file = particles
+        .checksum()
+        .map(|c| format!("{c:016x}"))
+        .unwrap_or_default();
+    let hash = stages::fnv1a(
+        format!("{key:?}{}{threads}{from_file}", env!("CARGO_PKG_VERSION")).as_bytes(),
+    );
+    if cli.verbose {
+        println!("{}", particles.describe());
+    }
     if !begin_stage("simulate", &dir, hash, cli, resume != Resume::IfPossible)? {
         return Ok(());
     }
@@ -138,6 +149,7 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, resume: Resume) -> anyhow:
         resume,
         header: crate::io::checkpoint::Header::current(case.dimension, hash, threads),
         resume_command: resume_command(cli),
+        particles,
     };
     let s = match case.dimension {
         2 => simulate::run::<2>(case, &dir, &opt)?,

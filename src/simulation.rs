@@ -5,6 +5,7 @@ use crate::config::model::{Case, Gauge, GaugeKind};
 use crate::geometry::{Shape, Solids};
 use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport, WallForce};
 use crate::neighbors;
+use crate::particles::{FluidSet, WallSet};
 use crate::scenario::{self, SetupError, SetupReport};
 use crate::Vector;
 
@@ -20,9 +21,31 @@ pub struct Simulation<const D: usize> {
 }
 
 impl<const D: usize> Simulation<D> {
+    /// Build the particles of `case` and start.
     pub fn new(case: &Case) -> Result<Self, SetupError> {
         let par = Params::<D>::from_case(case);
-        let (mut fluid, walls, setup) = scenario::build::<D>(case, par.radius)?;
+        let (fluid, walls, setup) = scenario::build::<D>(case, par.radius)?;
+        Ok(Self::start(case, par, fluid, walls, setup))
+    }
+
+    /// Start from particle sets built before (the voxelize stage's particle file).
+    pub fn from_sets(case: &Case, fluid: FluidSet<D>, walls: WallSet<D>) -> Self {
+        let setup = SetupReport {
+            fluid: fluid.len(),
+            walls: walls.len(),
+            // Not recorded in the particle file; the voxelize stage's voxelize.json has it.
+            dropped: 0,
+        };
+        Self::start(case, Params::<D>::from_case(case), fluid, walls, setup)
+    }
+
+    fn start(
+        case: &Case,
+        par: Params<D>,
+        mut fluid: FluidSet<D>,
+        walls: WallSet<D>,
+        setup: SetupReport,
+    ) -> Self {
         let order = neighbors::cell_order(&fluid.pos, par.radius);
         fluid.permute(&order);
         let u0 = fluid.max_speed();
@@ -41,12 +64,12 @@ impl<const D: usize> Simulation<D> {
             f_max: par.accel.norm(),
             nu_t: vec![0.0; nf],
         };
-        Ok(Simulation {
+        Simulation {
             par,
             state,
             setup,
             solids: Solids::from_config(&case.walls),
-        })
+        }
     }
 
     pub fn step(&mut self) -> Result<StepReport, BlowUpError> {

@@ -1,7 +1,8 @@
 //! The simulate stage: runs the ISPH wash-out of a case and writes, under
 //! `outputs/<case>/simulate/`: `fluid.pvd` + `fluid_NNNNNN.vtu` frames, `walls.vtu` and
 //! `markers.vtu` once, `solver.csv`, `gauges.csv`, `forces.csv`, `stage.json`, and the
-//! checkpoints `checkpoint.bin` / `checkpoint.prev.bin` (see `io::checkpoint`).
+//! checkpoints `checkpoint.bin` / `checkpoint.prev.bin` (see `io::checkpoint`). It starts from
+//! the voxelize stage's particle file when that is usable (see [`super::handoff`]).
 
 use super::outputs::{frame_index, Outputs};
 use super::restart;
@@ -45,6 +46,8 @@ pub struct Options {
     pub header: checkpoint::Header,
     /// The command line that continues the run, for the interruption message.
     pub resume_command: String,
+    /// The voxelize stage's particle file, or why the particles are rebuilt.
+    pub particles: super::handoff::Source,
 }
 
 /// The outputs of a resumed run and the checkpoint it continues, or `None` to start over.
@@ -93,7 +96,10 @@ fn restore<const D: usize>(
 pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Result<Summary> {
     let start = Instant::now();
     interrupt::install();
-    let mut sim = Simulation::<D>::new(case)?;
+    let mut sim = match opt.particles.sets::<D>()? {
+        Some((fluid, walls)) => Simulation::<D>::from_sets(case, fluid, walls),
+        None => Simulation::<D>::new(case)?,
+    };
     let walls = (
         sim.state.walls.point_cloud(),
         sim.state.walls.marker_cloud(),

@@ -4,8 +4,8 @@
 //! `markers.vtu`, `surface_<k>.vtp` for each mesh solid k, and `voxelize.json` (counts per
 //! set, memory estimate, mass properties from the mesh and from the particles, every warning).
 //!
-//! The simulate stage rebuilds the same particles from the case (the construction is
-//! deterministic), so it does not read `particles.bin` yet (#4).
+//! The simulate stage starts from `particles.bin` when this stage's run is complete and
+//! current (see [`super::handoff`]).
 
 use crate::config::model::{Case, Solid};
 use crate::geometry::{mass, Shape};
@@ -83,7 +83,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path) -> Result<Summary, VoxelizeE
     crate::stages::prepare(dir, |name| {
         name.starts_with("surface_") && name.ends_with(".vtp")
     })?;
-    io::particles_file::write(&dir.join("particles.bin"), &fluid, &walls)?;
+    io::particles_file::write(&dir.join(super::handoff::PARTICLES), &fluid, &walls)?;
     io::write_vtu(&dir.join("walls.vtu"), &walls.point_cloud())?;
     io::write_vtu(&dir.join("markers.vtu"), &walls.marker_cloud())?;
     for (k, w) in case.walls.iter().enumerate() {
