@@ -1,10 +1,12 @@
 //! The voxelize stage's files: the particle file round-trips and detects corruption, and the
-//! .vtu/.vtp files are read back by independent readers (Python meshio for .vtu, Python's XML
-//! parser for .vtp; `python3 -m pip install meshio numpy`).
+//! .vtu/.vtp files are read back by independent readers (Python meshio for .vtu, VTK's
+//! `vtkXMLPolyDataReader` for .vtp; `python3 -m pip install meshio numpy vtk`, as `.ci/run`
+//! does). A missing reader fails the test: a skipped check is no check.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use washout::config::load_case;
+use washout::config::model::Solid;
 use washout::io::particles_file;
 use washout::particles::{FluidSet, WallSet};
 use washout::stages::voxelize;
@@ -32,10 +34,17 @@ fn same<const D: usize>(a: &(FluidSet<D>, WallSet<D>), b: &(FluidSet<D>, WallSet
     assert_eq!(a.1.side, b.1.side);
 }
 
+/// How to get the independent readers; a missing one fails the test.
+const INSTALL: &str = "python3 -m pip install meshio numpy vtk";
+
 const PY_CHECK: &str = r#"
-import sys, json, xml.etree.ElementTree as ET
-import meshio
-d, nw, nsurf = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+import sys, json
+try:
+    import meshio, numpy as np, vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+except ImportError as e:
+    sys.exit(f"independent reader missing ({e})")
+d, nw, nv, nf = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
 w = meshio.read(d + "/walls.vtu")
 assert w.points.shape == (nw, 3), w.points.shape
 for k in ("normal", "distance", "solid", "side"):
@@ -44,29 +53,49 @@ n = w.point_data["normal"]
 assert abs((n * n).sum(axis=1) - 1).max() < 1e-9
 assert (w.point_data["distance"] > 0).all()
 m = meshio.read(d + "/markers.vtu")
+assert sorted(m.point_data) == ["normal"], sorted(m.point_data)
 x = w.points + 2 * w.point_data["distance"][:, None] * n
 assert abs(m.points - x).max() < 1e-9
-root = ET.parse(d + "/surface_1.vtp").getroot()
-piece = root.find("PolyData/Piece")
-npts, npoly = int(piece.get("NumberOfPoints")), int(piece.get("NumberOfPolys"))
-arrays = {a.get("Name"): [float(v) for v in a.text.split()] for a in root.iter("DataArray")}
-assert len(arrays["Points"]) == 3 * npts and npoly == nsurf
-assert max(arrays["connectivity"]) < npts and len(arrays["connectivity"]) == 3 * npoly
-assert arrays["offsets"][-1] == 3 * npoly and len(arrays["normal"]) == 3 * npoly
-print(json.dumps({"walls": nw, "surface_points": npts, "surface_faces": npoly}))
+r = vtk.vtkXMLPolyDataReader()
+r.SetFileName(d + "/surface_1.vtp")
+r.Update()
+assert r.GetErrorCode() == 0, r.GetErrorCode()
+s = r.GetOutput()
+assert (s.GetNumberOfPoints(), s.GetNumberOfPolys(), s.GetNumberOfCells()) == (nv, nf, nf), (
+    s.GetNumberOfPoints(), s.GetNumberOfPolys(), s.GetNumberOfCells())
+assert all(s.GetCellType(c) == vtk.VTK_TRIANGLE for c in range(nf))
+names = [s.GetCellData().GetArrayName(k) for k in range(s.GetCellData().GetNumberOfArrays())]
+assert names == ["normal"], names
+normal = vtk_to_numpy(s.GetCellData().GetArray("normal"))
+assert normal.shape == (nf, 3), normal.shape
+assert abs((normal * normal).sum(axis=1) - 1).max() < 1e-9
+p = vtk_to_numpy(s.GetPoints().GetData())
+tri = vtk_to_numpy(s.GetPolys().GetConnectivityArray()).reshape(nf, 3)
+cross = np.cross(p[tri[:, 1]] - p[tri[:, 0]], p[tri[:, 2]] - p[tri[:, 0]])
+assert ((cross * normal).sum(axis=1) > 0).all(), "a face normal against its winding"
+print(json.dumps({"walls": nw, "surface_points": nv, "surface_faces": nf}))
 "#;
 
-fn read_back_with_python(dir: &Path, walls: usize, faces: usize) {
+/// Read the stage's .vtu files back with meshio and `surface_1.vtp` with VTK's own
+/// `vtkXMLPolyDataReader`, against the counts of walls and of the mesh of walls[1].
+fn read_back_with_python(dir: &Path, walls: usize, case: &washout::config::model::Case) {
+    let Solid::Mesh(mesh) = &case.walls[1] else {
+        panic!("walls[1] is the girder mesh")
+    };
+    let surface = &mesh.geometry.solid.mesh;
     let out = Command::new("python3")
         .args(["-c", PY_CHECK])
         .arg(dir)
         .arg(walls.to_string())
-        .arg(faces.to_string())
+        .arg(surface.vertices.len().to_string())
+        .arg(surface.faces.len().to_string())
         .output()
-        .expect("python3 runs");
+        .unwrap_or_else(|e| {
+            panic!("python3 does not run ({e}): install Python 3, then `{INSTALL}`")
+        });
     assert!(
         out.status.success(),
-        "the independent reader failed (needs `python3 -m pip install meshio numpy`): {}",
+        "the independent reader failed (needs `{INSTALL}`): {}",
         String::from_utf8_lossy(&out.stderr)
     );
 }
@@ -97,10 +126,7 @@ fn stage_files_of_a_3d_girder_case() {
     assert!(json["warnings"]
         .as_array()
         .is_some_and(|w| w.len() == summary.warnings.len()));
-    let faces = washout::geometry::generate::girder_real_segment()
-        .faces
-        .len();
-    read_back_with_python(&dir, summary.walls, faces);
+    read_back_with_python(&dir, summary.walls, &case);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -115,7 +141,7 @@ fn stage_files_of_a_2d_girder_case() {
         .unwrap_err()
         .to_string()
         .contains("a 2D particle file, expected 3D"));
-    read_back_with_python(&dir, summary.walls, 12);
+    read_back_with_python(&dir, summary.walls, &case);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
