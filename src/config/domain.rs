@@ -110,10 +110,18 @@ fn regions_inside(fluid: &model::Fluid, min: &[f64], max: &[f64]) -> Checked<()>
             } else {
                 continue;
             };
+            let (at, what, got) = match &region.mesh {
+                None => (path.key(key).index(k), "region", format!("{value}")),
+                Some(_) => (
+                    path.key("mesh"),
+                    "the region mesh's bounding box",
+                    format!("{key} {value}"),
+                ),
+            };
             return Err(Issue::new(
-                &path.key(key).index(k),
+                &at,
                 format!(
-                    "region lies outside the domain: expected {} in [{}, {}], got {value}",
+                    "{what} lies outside the domain: expected {} in [{}, {}], got {got}",
                     axes[k], min[k], max[k]
                 ),
             ));
