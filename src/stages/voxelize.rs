@@ -4,8 +4,8 @@
 //! `markers.vtu`, `surface_<k>.vtp` for each mesh solid k, and `voxelize.json` (counts per
 //! set, memory estimate, mass properties from the mesh and from the particles, every warning).
 //!
-//! The simulate stage rebuilds the same particles from the case (the construction is
-//! deterministic), so it does not read `particles.bin` yet (#4).
+//! The simulate stage starts from `particles.bin` when this stage's run is complete and
+//! current (see [`super::handoff`]).
 
 use crate::config::model::{Case, Solid};
 use crate::geometry::{mass, SectionMass, Shape};
@@ -39,15 +39,10 @@ fn mass_report<const D: usize>(case: &Case, k: usize, lattice: &Lattice<D>) -> O
     let shape = Shape::<D>::from_config(&case.walls[k]);
     let d0 = case.resolution.d0;
     let pad = |v: &[f64]| Vector::<D>::from_fn(|i, _| v[i]);
-    let (lo, hi) = match &m.section {
-        Some(s) if D == 2 => {
-            let (lo, hi) = s.bounds();
-            (pad(&lo), pad(&hi))
-        }
-        _ => (pad(&m.solid.lo), pad(&m.solid.hi)),
-    };
+    let (lo, hi) = m.geometry.bounds(D);
+    let (lo, hi) = (pad(&lo), pad(&hi));
     let inside = voxelize::filled(&shape, lattice, &(lo.add_scalar(-d0)), &(hi.add_scalar(d0)));
-    if let (2, Some(section)) = (D, &m.section) {
+    if let (2, Some(section)) = (D, &m.geometry.section) {
         let exact = section.mass_properties(m.density);
         let cells: Vec<[f64; 2]> = inside.iter().map(|p| [p[0], p[D - 1]]).collect();
         let sum = SectionMass::of_cells(&cells, d0, m.density);
@@ -56,16 +51,16 @@ fn mass_report<const D: usize>(case: &Case, k: usize, lattice: &Lattice<D>) -> O
             "inertia_y_kg_m2_per_m": s.inertia_y_per_depth})
         };
         return Some(
-            json!({"walls_index": k, "file": m.file.display().to_string(), "density_kg_m3": m.density,
+            json!({"walls_index": k, "file": m.geometry.file.display().to_string(), "density_kg_m3": m.density,
             "section": {"mesh": per_depth(&exact), "particles": per_depth(&sum)},
             "relative_difference_mass": (sum.mass_per_depth - exact.mass_per_depth) / exact.mass_per_depth}),
         );
     }
-    let exact = m.solid.mass_properties(m.density);
+    let exact = m.geometry.solid.mass_properties(m.density);
     let points: Vec<[f64; 3]> = inside.iter().map(|p| [p[0], p[1], p[2]]).collect();
     let sum = mass::point_mass_properties(&points, d0, m.density);
     Some(
-        json!({"walls_index": k, "file": m.file.display().to_string(), "density_kg_m3": m.density,
+        json!({"walls_index": k, "file": m.geometry.file.display().to_string(), "density_kg_m3": m.density,
         "mesh": json_mass(&exact), "particles": json_mass(&sum),
         "relative_difference_mass": (sum.mass - exact.mass) / exact.mass}),
     )
@@ -93,12 +88,15 @@ pub fn run<const D: usize>(case: &Case, dir: &Path) -> Result<Summary, VoxelizeE
     crate::stages::prepare(dir, |name| {
         name.starts_with("surface_") && name.ends_with(".vtp")
     })?;
-    io::particles_file::write(&dir.join("particles.bin"), &fluid, &walls)?;
+    io::particles_file::write(&dir.join(super::handoff::PARTICLES), &fluid, &walls)?;
     io::write_vtu(&dir.join("walls.vtu"), &walls.point_cloud())?;
     io::write_vtu(&dir.join("markers.vtu"), &walls.marker_cloud())?;
     for (k, w) in case.walls.iter().enumerate() {
         if let Solid::Mesh(m) = w {
-            io::write_vtp(&dir.join(format!("surface_{k}.vtp")), &m.solid.mesh)?;
+            io::write_vtp(
+                &dir.join(format!("surface_{k}.vtp")),
+                &m.geometry.solid.mesh,
+            )?;
         }
     }
     let write_seconds = start.elapsed().as_secs_f64() - seconds - mass_seconds;
