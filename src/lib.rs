@@ -18,6 +18,7 @@ pub mod kernel;
 pub mod linalg;
 pub mod neighbors;
 pub mod particles;
+pub mod post;
 pub mod reduce;
 pub mod scenario;
 pub mod simulation;

@@ -80,24 +80,29 @@ impl CsvTable {
     }
 }
 
-/// Read a CSV file of f64 columns: returns the header and the rows. Blank lines and lines starting
-/// with `#` are skipped; every row must be as wide as the header.
+/// Read a CSV file of f64 columns: returns the header and the rows (see [`parse_csv`]).
 pub fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), IoError> {
-    let parse_err = |message: String| IoError::Parse {
-        path: path.to_path_buf(),
-        message,
-    };
     let text = std::fs::read_to_string(path).map_err(|source| IoError::Read {
         path: path.to_path_buf(),
         source,
     })?;
+    parse_csv(&text).map_err(|message| IoError::Parse {
+        path: path.to_path_buf(),
+        message,
+    })
+}
+
+/// Parse CSV text of f64 columns: returns the header and the rows. Blank lines and lines
+/// starting with `#` are skipped; every row must be as wide as the header. The error names the
+/// line.
+pub fn parse_csv(text: &str) -> Result<(Vec<String>, Vec<Vec<f64>>), String> {
     let mut lines = text
         .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
     let header: Vec<String> = match lines.next() {
         Some((_, l)) => l.split(',').map(|s| s.trim().to_owned()).collect(),
-        None => return Err(parse_err("no header line".into())),
+        None => return Err("no header line".into()),
     };
     let mut rows = Vec::new();
     for (i, line) in lines {
@@ -105,14 +110,14 @@ pub fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), IoError> {
             .split(',')
             .map(|s| s.trim().parse::<f64>())
             .collect::<Result<Vec<f64>, _>>()
-            .map_err(|e| parse_err(format!("line {}: {e}", i + 1)))?;
+            .map_err(|e| format!("line {}: {e}", i + 1))?;
         if row.len() != header.len() {
-            return Err(parse_err(format!(
+            return Err(format!(
                 "line {}: {} values for {} columns",
                 i + 1,
                 row.len(),
                 header.len()
-            )));
+            ));
         }
         rows.push(row);
     }

@@ -17,7 +17,7 @@ pub mod vtu;
 mod test_dir;
 
 pub use atomic::{write_atomic, write_atomic_with, IoError};
-pub use csv::{read_csv, CsvTable};
+pub use csv::{parse_csv, read_csv, CsvTable};
 pub use pvd::{read_pvd, PvdCollection};
 pub use vtp::write_vtp;
 pub use vtu::{read_vtu, write_vtu};
