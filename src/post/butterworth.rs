@@ -152,6 +152,7 @@ mod tests {
             for (fc, fs) in [(15.0, 1000.0), (200.0, 1000.0)] {
                 let f = Butterworth::new(order, Cutoff::PerPass(fc), fs).unwrap();
                 let g = f.gain_db(fc);
+                eprintln!("post: N={order} fc/fs={}: |H(fc)| = {g:.6} dB", fc / fs);
                 assert!(
                     (g - HALF_POWER_DB).abs() < 0.01,
                     "N={order} fc={fc}: {g} dB"
@@ -175,6 +176,7 @@ mod tests {
             let y = f.filter(&x);
             let (amp, _) = amplitude_phase(&y[10_000..], fc, fs);
             let g = 20.0 * amp.log10();
+            eprintln!("post: N={order}: measured one-pass gain at fc {g:.6} dB");
             assert!((g - HALF_POWER_DB).abs() < 0.01, "N={order}: {g} dB");
         }
     }
@@ -188,6 +190,7 @@ mod tests {
             let f = Butterworth::new(order, Cutoff::PerPass(1.0), 1000.0).unwrap();
             let g = f.gain_db(10.0);
             let want = -20.0 * order as f64;
+            eprintln!("post: N={order}: gain at 10 fc {g:.3} dB");
             assert!((g - want).abs() < 0.5, "N={order}: {g} dB vs {want}");
         }
     }

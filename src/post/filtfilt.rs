@@ -68,6 +68,7 @@ mod tests {
                 let y = filtfilt(&f, &vec![7.5; n]);
                 assert_eq!(y.len(), n);
                 let err = y.iter().map(|v| (v - 7.5).abs()).fold(0.0, f64::max);
+                eprintln!("post: N={order} n={n}: constant error {err:.1e}");
                 assert!(err < 1e-12, "N={order} n={n}: {err}");
             }
         }
@@ -90,6 +91,10 @@ mod tests {
         assert!(raw.max.value > 1.05, "raw peak {}", raw.max.value);
         let y = filtfilt(&design(4, 5.0, fs), &x);
         let e = extremes(&t, &y).unwrap();
+        eprintln!(
+            "post: noisy sine raw peak {:.4}, filtered {:.4} / {:.4} at {:.4} s",
+            raw.max.value, e.max.value, e.min.value, e.max.time
+        );
         assert!(
             (e.max.value - 1.0).abs() < 0.02,
             "filtered peak {}",
@@ -112,14 +117,25 @@ mod tests {
         let (fs, fc) = (1000.0, 20.0);
         for order in [2, 4, 6] {
             let f = design(order, fc, fs);
-            let y = filtfilt(&f, &sine(1.0, fc, fs, 20_000));
+            let x = sine(1.0, fc, fs, 20_000);
+            let y = filtfilt(&f, &x);
             let (amp, phase) = amplitude_phase(&y[5_000..10_000], fc, fs);
             let g = 20.0 * amp.log10();
+            eprintln!("post: N={order}: measured filtfilt gain at fc {g:.6} dB, phase {phase:.1e}");
             assert!(
                 (g + 6.020_599_913_279_624).abs() < 0.01,
                 "N={order}: {g} dB"
             );
             assert!(phase.abs() < 1e-6, "N={order}: phase {phase}");
+            // Cutoff::Effective puts the −3.01 dB of the squared response at fc.
+            let e = Butterworth::new(order, Cutoff::Effective(fc), fs).unwrap();
+            let (amp, _) = amplitude_phase(&filtfilt(&e, &x)[5_000..10_000], fc, fs);
+            let ge = 20.0 * amp.log10();
+            eprintln!("post: N={order}: measured filtfilt gain at the effective cutoff {ge:.6} dB");
+            assert!(
+                (ge + 3.010_299_956_639_812).abs() < 0.01,
+                "N={order}: {ge} dB"
+            );
         }
     }
 
@@ -165,6 +181,7 @@ mod tests {
             assert!((delay - want).abs() < 0.01, "N={order}: {delay} vs {want}");
             let wc = 2.0 * PI * fc / fs;
             let group0 = 1.0 / (wc * (PI / (2 * order) as f64).sin());
+            eprintln!("post: N={order}: filtfilt peak shift {:.4}, one-pass delay {delay:.4} samples, phase delay {want:.4}, DC group delay {group0:.4}", p0 - peak_in);
             assert!(
                 (delay / group0 - 1.0).abs() < 0.02,
                 "N={order}: {delay} vs τg {group0}"

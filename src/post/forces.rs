@@ -118,11 +118,13 @@ mod tests {
     fn synthetic_forces_csv() {
         let (csv, peak, impulse) = synthetic_forces();
         let s = summarise(&csv, "walls_fx", Cutoff::PerPass(15.0), 4).unwrap();
+        eprintln!("post: synthetic forces.csv {s:?}; clean peak {peak:.3}, impulse {impulse:.4}");
         // The raw peak carries the noise: above the clean peak by most of the 100 N/m.
         assert!(s.raw_peak > peak + 50.0, "raw {}", s.raw_peak);
         // 15 Hz against a 0.5 Hz pulse: the noise left is σ √(B/f_Nyquist), B ≈ 0.94·15 Hz the
         // noise bandwidth of |H|⁴, ≈ 58·√(14/1000) ≈ 7 N/m (0.6 %): the filtered peak is the
-        // clean one within 2 % (3σ) and at the right time.
+        // clean one within 2 % (3σ). The top is flat: the pulse is within 2σ (14 N/m) of its
+        // maximum over |t − 1 s| < √(2·14/1140)/π = 0.05 s, so the noise may move the time so far.
         let rel = |a: f64, b: f64| (a / b - 1.0).abs();
         assert!(rel(s.filtered_peak, peak) < 0.02, "filtered {s:?}");
         assert!((s.filtered_peak_time - 1.0).abs() < 0.05, "{s:?}");

@@ -131,6 +131,9 @@ mod tests {
         let hmax = t.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
         let bound = end * hmax * hmax * amp * omega * omega / 12.0;
         let raw = trapezoid(&t, &y).unwrap();
+        eprintln!(
+            "post: half-sine impulse exact {exact:.6}, trapezoid {raw:.6} (bound {bound:.2e})"
+        );
         assert!(
             exact - raw > 0.0 && exact - raw < bound,
             "{raw} vs {exact}, bound {bound}"
@@ -142,6 +145,7 @@ mod tests {
         let interp = end * hmax * hmax * amp * omega * omega / 8.0;
         let tail = amp * omega * u.dt * u.dt / 2.0;
         let err = (res - exact).abs();
+        eprintln!("post: half-sine impulse resampled {res:.6}");
         assert!(err < bound + interp + tail, "{res} vs {exact}");
     }
 

@@ -134,6 +134,10 @@ mod tests {
             );
             worst = worst.max(err / bound);
         }
+        eprintln!(
+            "post: resampling worst error/bound {worst:.3} over {} points",
+            u.values.len()
+        );
         // The bound is attained only where |f''| is largest: the worst ratio is well inside it
         // but not vanishing (a nearest-sample resampler gives ratios far above 1).
         assert!(worst > 0.1, "worst error/bound {worst}");

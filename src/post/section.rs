@@ -32,8 +32,8 @@ impl Section {
     /// a constant x₀ gives the constant output G x₀, scipy's `lfilter_zi`). By linearity that
     /// is the deviation x − x₀ filtered from rest plus G x₀, which is how it is computed: the
     /// round-off then scales with the deviation, not with the mean (a constant 7.5 through
-    /// N = 2, f_c/f_s = 0.002 forward and backward: 2.8e-12 with the explicit steady state,
-    /// 1e-15 this way).
+    /// N = 2, f_c/f_s = 0.002 forward and backward, 40 samples: off by 2.8e-12 from the explicit
+    /// steady state, exact this way).
     pub fn run_steady(&self, x: &mut [f64]) {
         let Some(&x0) = x.first() else { return };
         x.iter_mut().for_each(|v| *v -= x0);
