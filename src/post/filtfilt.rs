@@ -11,9 +11,31 @@
 use super::section::Section;
 use super::Butterworth;
 
-/// The padding scipy uses for second-order sections: 3 (2·sections + 1) samples.
-pub fn default_padlen(filter: &Butterworth) -> usize {
+/// scipy's padding for second-order sections, 3 (2·sections + 1) samples: enough for a
+/// constant, short for a trend when f_c ≪ f_s.
+pub fn scipy_padlen(filter: &Butterworth) -> usize {
     3 * (2 * filter.sections.len() + 1)
+}
+
+/// The default padding: scipy's, or the samples over which the slowest pole's transient
+/// decays by 10⁻⁶ (r^k = 10⁻⁶, r the largest pole radius), whichever is longer. An odd
+/// reflection continues a linear trend exactly, so the start-up transient of a trend dies in
+/// the padding instead of in the data (ramp, 15 Hz, N = 4, 1 kHz: end error 1.3e-2 with
+/// scipy's 15 samples, see the test `ramp_is_unchanged`).
+pub fn default_padlen(filter: &Butterworth) -> usize {
+    let radius = filter
+        .sections
+        .iter()
+        .map(|s| {
+            if s.a[2] == 0.0 {
+                s.a[1].abs()
+            } else {
+                s.a[2].sqrt()
+            }
+        })
+        .fold(0.0, f64::max);
+    let decay = (1e-6f64.ln() / radius.ln()).ceil() as usize;
+    decay.max(scipy_padlen(filter))
 }
 
 /// Zero-phase filtering of a uniformly sampled `x` with the default padding (at most
@@ -72,6 +94,29 @@ mod tests {
                 assert!(err < 1e-12, "N={order} n={n}: {err}");
             }
         }
+    }
+
+    #[test]
+    fn ramp_is_unchanged() {
+        // A zero-phase filter with unit DC gain has a symmetric impulse response of unit sum,
+        // so it passes a ramp exactly once the start-up transient has decayed. With scipy's
+        // 15-sample padding that transient (~slope × one-pass delay) reaches into the data;
+        // the default padding lets it decay by 10⁻⁶ first: 1e-6 × the slope·delay 0.042 bounds
+        // the error, 1e-7, everywhere.
+        let (fs, fc) = (1000.0, 15.0);
+        let x: Vec<f64> = (0..2000).map(|k| k as f64 / fs).collect();
+        let f = design(4, fc, fs);
+        let worst = |y: &[f64]| {
+            y.iter()
+                .zip(&x)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max)
+        };
+        let short = worst(&filtfilt_padded(&f, &x, scipy_padlen(&f)));
+        let long = worst(&filtfilt(&f, &x));
+        eprintln!("post: ramp through filtfilt 15 Hz N=4 at 1 kHz: max error {short:.2e} with scipy's padding ({}), {long:.1e} with the default ({})", scipy_padlen(&f), default_padlen(&f));
+        assert!(long < 1e-7, "default padding {long}");
+        assert!(short > 1e-3, "scipy padding {short}");
     }
 
     #[test]
