@@ -2,7 +2,7 @@
 //! `walls_f{x,z}_pressure`, `walls_f{x,z}_viscous`, with `y` in 3D): raw peak, filtered peak
 //! (resampled to the median Δt, Butterworth forward–backward) and impulse.
 
-use super::{extremes, filtfilt, resample, trapezoid, Butterworth, Cutoff, PostError};
+use super::{extremes, filtfilt, resample, trapezoid, Butterworth, Cutoff, Extremes, PostError};
 use crate::io::parse_csv;
 
 /// Peaks are of |F| (N per unit width in 2D, N in 3D); times in s; impulse in N·s.
@@ -16,6 +16,9 @@ pub struct Summary {
     pub impulse: f64,
     /// The same on the uniform grid the filter ran on (a check of the resampling).
     pub impulse_resampled: f64,
+    /// Signed maxima and minima (for lift, uplift and downward), raw and filtered.
+    pub raw_extremes: Extremes,
+    pub filtered_extremes: Extremes,
     /// The filter's sample rate and per-pass design cutoff, Hz.
     pub sample_rate: f64,
     pub design_cutoff: f64,
@@ -70,6 +73,8 @@ pub fn summarise(
         filtered_peak_time: filtered.abs.time,
         impulse: trapezoid(&t, &f)?,
         impulse_resampled: trapezoid(&grid, &uniform.values)?,
+        raw_extremes: raw,
+        filtered_extremes: filtered,
         sample_rate: filter.fs,
         design_cutoff: filter.design_hz,
     })
@@ -137,6 +142,10 @@ mod tests {
             s.sample_rate
         );
         assert_eq!(s.design_cutoff, 15.0);
+        // The pulse is positive: the filtered maximum is the |F| peak, the minimum is noise
+        // (σ ≈ 7 N/m after filtering: 50 N/m is 7σ).
+        assert_eq!(s.filtered_extremes.max.value, s.filtered_peak);
+        assert!(s.filtered_extremes.min.value.abs() < 50.0, "{s:?}");
         // The pressure part alone is 1/0.95 larger.
         let p = summarise(&csv, "walls_fx_pressure", Cutoff::PerPass(15.0), 4).unwrap();
         assert!((p.impulse / s.impulse - 1.0 / 0.95).abs() < 0.01);
