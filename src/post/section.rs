@@ -1,5 +1,5 @@
 //! A second-order section (biquad) H(z) = (b0 + b1 z⁻¹ + b2 z⁻²)/(1 + a1 z⁻¹ + a2 z⁻²), run in
-//! transposed direct form II (Oppenheim & Schafer, Discrete-Time Signal Processing, §6.5).
+//! transposed direct form II (Oppenheim & Schafer, Discrete-Time Signal Processing, ch. 6).
 //! Cascading sections keeps a high-order filter stable where one direct-form polynomial would
 //! lose its poles to round-off. A first-order section has b2 = a2 = 0.
 
