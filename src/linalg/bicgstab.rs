@@ -6,8 +6,9 @@
 //! Why not faer's `matrix_free::bicgstab`: both were run on the 300 × 300 wall-row Poisson
 //! matrix (`test_matrices::wall_poisson_2d`: 5-point Laplacian, non-symmetric Neumann-like
 //! wall rows with weights 0.6 + 0.3; 90 000 unknowns, 447 608 nonzeros), right Jacobi
-//! preconditioner, x₀ = 0, best of 3 (`compare_with_faer_bicgstab`; 2-core machine shared with
-//! other builds at load ≈ 6, so absolute times are noisy and 2 threads gained little):
+//! preconditioner, x₀ = 0, best of 3 (session 1, a timing harness since replaced by the test
+//! `agrees_with_faer_bicgstab`, which checks the agreement without timing, at 80 × 80; 2-core
+//! machine shared with other builds at load ≈ 6, so absolute times are noisy):
 //!
 //! | tol   | here, 2 threads | here, 1 thread | faer (sequential) |
 //! |-------|-----------------|----------------|-------------------|
@@ -601,21 +602,21 @@ mod tests {
         assert!(x1.iter().zip(&x3).all(|(a, b)| a.to_bits() == b.to_bits()));
     }
 
-    /// Timing comparison with faer's `matrix_free::bicgstab` on the 300 × 300 wall-row Poisson
-    /// matrix (the numbers quoted at the top of this file). Run with
-    /// `cargo test --release -- --ignored --nocapture compare_with_faer`.
+    /// Cross-check against an independent implementation, faer's `matrix_free::bicgstab`
+    /// (Jacobi-preconditioned like ours), on the 80 × 80 wall-row Poisson matrix: both reach
+    /// the tolerance in the true residual and take about the same number of iterations
+    /// (BiCGSTAB's path depends on rounding, so not exactly the same). The timing comparison
+    /// quoted at the top of this file was measured with the same set-up at 300 × 300.
     #[test]
-    #[ignore = "benchmark"]
-    fn compare_with_faer_bicgstab() {
+    fn agrees_with_faer_bicgstab() {
         use faer::dyn_stack::{MemBuffer, MemStack};
         use faer::matrix_free::bicgstab::{
             bicgstab as faer_bicgstab, bicgstab_scratch, BicgParams,
         };
         use faer::matrix_free::IdentityPrecond;
         use faer::{Col, Mat, Par};
-        use std::time::Instant;
 
-        let m = 300;
+        let m = 80;
         let a = wall_poisson_2d(m);
         let n = a.n_rows();
         let b: Vec<f64> = (0..n)
@@ -624,98 +625,54 @@ mod tests {
                 (6.0 * i).sin() * (4.0 * j).cos() + 0.1
             })
             .collect();
+        let tol = 1e-8;
+        let opts = SolveOptions {
+            tolerance: tol,
+            max_iterations: 100_000,
+            preconditioner: PreconditionerKind::Jacobi,
+        };
+        let mut x = vec![0.0; n];
+        let ours = bicgstab(&a, &b, &mut x, &opts);
+        assert!(ours.converged, "{ours:?}");
+        assert!(true_relative_residual(&a, &b, &x) <= tol);
+
         let diag = a.diagonal();
         let inv_diag = Col::<f64>::from_fn(n, |i| 1.0 / diag[i]).into_diagonal();
-        let reps = 3;
-        for tol in [1e-6, 1e-8, 1e-10] {
-            let opts = SolveOptions {
-                tolerance: tol,
-                max_iterations: 100_000,
-                ..Default::default()
-            };
-            let run_ours = |threads: usize| {
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(threads)
-                    .build()
-                    .unwrap()
-                    .install(|| {
-                        let mut best = f64::INFINITY;
-                        let mut report = None;
-                        for _ in 0..reps {
-                            let mut x = vec![0.0; n];
-                            let t0 = Instant::now();
-                            report = Some(bicgstab(&a, &b, &mut x, &opts));
-                            best = best.min(t0.elapsed().as_secs_f64());
-                        }
-                        (best, report.unwrap())
-                    })
-            };
-            let ours = run_ours(2);
-            let ours_single = run_ours(1);
-
-            let run_faer = |threads: usize| {
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(threads)
-                    .build()
-                    .unwrap()
-                    .install(|| {
-                        let par = Par::Seq;
-                        let left = IdentityPrecond { dim: n };
-                        let params = BicgParams::<f64> {
-                            rel_tolerance: tol,
-                            max_iters: 100_000,
-                            ..Default::default()
-                        };
-                        let rhs = Mat::<f64>::from_fn(n, 1, |i, _| b[i]);
-                        let mut out = Mat::<f64>::zeros(n, 1);
-                        let mut buf = MemBuffer::new(bicgstab_scratch(
-                            left,
-                            inv_diag.as_ref(),
-                            a.as_faer(),
-                            1,
-                            par,
-                        ));
-                        let t0 = Instant::now();
-                        let info = faer_bicgstab(
-                            out.as_mut(),
-                            left,
-                            inv_diag.as_ref(),
-                            a.as_faer(),
-                            rhs.as_ref(),
-                            params,
-                            |_| {},
-                            par,
-                            MemStack::new(&mut buf),
-                        );
-                        let dt = t0.elapsed().as_secs_f64();
-                        let x: Vec<f64> = (0..n).map(|i| out[(i, 0)]).collect();
-                        (dt, info, x)
-                    })
-            };
-            let mut theirs = run_faer(2);
-            for _ in 1..reps {
-                let again = run_faer(2);
-                theirs.0 = theirs.0.min(again.0);
-            }
-            let single = run_faer(1);
-            let faer_deterministic = single
-                .2
-                .iter()
-                .zip(&theirs.2)
-                .all(|(p, q)| p.to_bits() == q.to_bits());
-            let ours_report = ours.1;
-            println!(
-                "tol {tol:e}: ours {:.3} s (2 threads) {:.3} s (1 thread), {} it, true rel res \
-                 {:.3e} | faer (sequential) {:.3} s, {:?}, true rel res {:.3e}, bitwise equal \
-                 1 vs 2 threads: {faer_deterministic}",
-                ours.0,
-                ours_single.0,
-                ours_report.iterations,
-                ours_report.residual,
-                theirs.0,
-                theirs.1.map(|i| i.iter_count),
-                true_relative_residual(&a, &b, &theirs.2),
-            );
-        }
+        let left = IdentityPrecond { dim: n };
+        let params = BicgParams::<f64> {
+            rel_tolerance: tol,
+            max_iters: 100_000,
+            ..Default::default()
+        };
+        let rhs = Mat::<f64>::from_fn(n, 1, |i, _| b[i]);
+        let mut out = Mat::<f64>::zeros(n, 1);
+        let mut buf = MemBuffer::new(bicgstab_scratch(
+            left,
+            inv_diag.as_ref(),
+            a.as_faer(),
+            1,
+            Par::Seq,
+        ));
+        let info = faer_bicgstab(
+            out.as_mut(),
+            left,
+            inv_diag.as_ref(),
+            a.as_faer(),
+            rhs.as_ref(),
+            params,
+            |_| {},
+            Par::Seq,
+            MemStack::new(&mut buf),
+        )
+        .expect("faer's BiCGSTAB converges");
+        let theirs: Vec<f64> = (0..n).map(|i| out[(i, 0)]).collect();
+        // faer stops on its recurrence residual, which may drift from the true one.
+        assert!(true_relative_residual(&a, &b, &theirs) <= 10.0 * tol);
+        let ratio = ours.iterations as f64 / info.iter_count as f64;
+        eprintln!(
+            "ours {} iterations, faer {} (ratio {ratio:.3})",
+            ours.iterations, info.iter_count
+        );
+        assert!((0.9..=1.1).contains(&ratio), "ratio {ratio}");
     }
 }
