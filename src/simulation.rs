@@ -2,8 +2,9 @@
 //! benchmarks share (step, forces on walls, gauges).
 
 use crate::config::model::{Case, Gauge, GaugeKind};
-use crate::geometry::{Shape, Solids};
-use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport, WallForce};
+use crate::forces::{BodyForce, SurfaceIntegral};
+use crate::geometry::Solids;
+use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport};
 use crate::neighbors;
 use crate::particles::{FluidSet, WallSet};
 use crate::scenario::{self, SetupError, SetupReport};
@@ -18,6 +19,9 @@ pub struct Simulation<const D: usize> {
     pub setup: SetupReport,
     /// The case's solids (for surface integrals).
     pub solids: Solids<D>,
+    /// Per solid: the point moments are taken about (forces::centre).
+    pub centres: Vec<Vector<D>>,
+    surface: SurfaceIntegral<D>,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -64,11 +68,14 @@ impl<const D: usize> Simulation<D> {
             f_max: par.accel.norm(),
             nu_t: vec![0.0; nf],
         };
+        let solids = Solids::from_config(&case.walls);
         Simulation {
+            surface: SurfaceIntegral::new(&solids, par.d0),
+            centres: case.walls.iter().map(crate::forces::centre).collect(),
             par,
             state,
             setup,
-            solids: Solids::from_config(&case.walls),
+            solids,
         }
     }
 
@@ -90,69 +97,36 @@ impl<const D: usize> Simulation<D> {
         s.fluid.p.iter().chain(s.walls.p.iter()).copied().collect()
     }
 
-    /// Force of the fluid on the wall particles selected by `select(w)`.
-    pub fn wall_force(&self, select: impl Fn(usize) -> bool + Sync) -> WallForce<D> {
+    /// Forces on every solid of the case, in the order of its `walls`: the pair forces and
+    /// the surface integral (forces::BodyForce), moments about each solid's centre.
+    pub fn body_forces(&self) -> Vec<BodyForce<D>> {
         let nb = self.neighborhood();
         let s = &self.state;
-        isph::wall_forces(
-            &self.par,
-            &nb,
-            &self.pressures(),
-            &s.fluid.vel,
-            &s.walls,
-            &s.nu_t,
-            select,
-        )
-    }
-
-    /// Pressure force of the fluid on the flat faces of the solids selected by `select(solid)`,
-    /// by the surface integral of p_s = p_v − dρ₀ f·n̂ over the first layer of
-    /// wall particles, each standing for an area d₀^(D−1) of every face it lies d₀/2 behind (a
-    /// particle in a box's corner for both faces), and under an inclined plane every wall
-    /// particle less than d₀ deep for the area d₀^(D−1) at its face point; the cross-check of
-    /// DESIGN §2. Meshes need the mesh's area weights (issue 5).
-    /// Virtual-marker walls only.
-    pub fn surface_force(&self, select: impl Fn(u16) -> bool) -> Vector<D> {
-        let w = &self.state.walls;
-        let d0 = self.par.d0;
-        let area = d0.powi(D as i32 - 1);
-        let mut f = Vector::<D>::zeros();
-        let on_face = |x: Vector<D>| {
-            self.solids
-                .distance(&x)
-                .is_some_and(|(s, _, _)| s.abs() < 1e-9 * d0)
-        };
-        for k in (0..w.len()).filter(|&k| select(w.solid[k])) {
-            if let Shape::Plane { .. } = self.solids.shapes[w.solid[k] as usize] {
-                // Under an inclined plane the lattice points with 0 < d < d₀ are d₀^(D−1)-dense
-                // per unit area: each stands for the area d₀^(D−1) at its face point x_w + d n̂.
-                let face = w.pos[k] + w.normal[k] * w.dist[k];
-                if w.dist[k] < d0 && on_face(face) {
-                    let ps = w.p[k] + self.par.rho0 * w.dist[k] * w.f_marker[k].dot(&w.normal[k]);
-                    f -= w.normal[k] * (ps * area);
+        let p = self.pressures();
+        (0..self.centres.len())
+            .map(|b| {
+                let body = b as u16;
+                let centre = &self.centres[b];
+                let pair = isph::wall_forces(
+                    &self.par,
+                    &nb,
+                    &p,
+                    &s.fluid.vel,
+                    &s.walls,
+                    &s.nu_t,
+                    body,
+                    centre,
+                );
+                let (surface, surface_moment) =
+                    self.surface
+                        .force(&self.par, &self.solids, &s.walls, body, centre);
+                BodyForce {
+                    pair,
+                    surface,
+                    surface_moment,
                 }
-                continue;
-            }
-            for axis in 0..D {
-                for sign in [-1.0, 1.0] {
-                    let mut e = Vector::<D>::zeros();
-                    e[axis] = sign;
-                    // The face point d₀/2 away, with fluid lattice d₀/2 beyond it.
-                    if on_face(w.pos[k] + e * (0.5 * d0))
-                        && self
-                            .solids
-                            .distance(&(w.pos[k] + e * d0))
-                            .is_some_and(|(s, _, _)| s > 0.0)
-                    {
-                        // p at the face: p_w + ρ₀ f_v·(x_face − x_w), which for the face the
-                        // marker mirrors across is p_w − jump/2 = p_v − dρ₀ f_v·n̂.
-                        let ps = w.p[k] + self.par.rho0 * 0.5 * d0 * w.f_marker[k].dot(&e);
-                        f -= e * (ps * area);
-                    }
-                }
-            }
-        }
-        f
+            })
+            .collect()
     }
 
     /// Values of a gauge: pressure [Pa], velocity components [m/s], or water level [m].

@@ -342,10 +342,16 @@ fn simulate_writes_the_stage_files() {
         header,
         [
             "t",
-            "walls_fx_pressure",
-            "walls_fz_pressure",
-            "walls_fx_viscous",
-            "walls_fz_viscous"
+            "wall0_Fx",
+            "wall0_Fz",
+            "wall0_My",
+            "wall0_Fx_p",
+            "wall0_Fz_p",
+            "wall0_Fx_v",
+            "wall0_Fz_v",
+            "wall0_Fx_s",
+            "wall0_Fz_s",
+            "wall0_My_s"
         ]
     );
     assert_eq!(rows.len(), frames.len());

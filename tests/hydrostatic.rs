@@ -11,6 +11,7 @@ use washout::analysis::{fit_hydrostatic, mean_height};
 use washout::config::model::Case;
 use washout::geometry::Solids;
 use washout::simulation::Simulation;
+use washout::Vector;
 
 struct Still {
     slope_ratio: f64,
@@ -36,7 +37,10 @@ fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) 
     let fit = fit_hydrostatic(&sim, g);
     let n = sim.state.fluid.len() as f64;
     let weight = n * sim.par.mass * g;
-    let f = sim.surface_force(|_| true);
+    let f = sim
+        .body_forces()
+        .iter()
+        .fold(Vector::<D>::zeros(), |f, b| f + b.surface);
     let solids = Solids::<D>::from_config(&case.walls);
     let inside = sim
         .state
@@ -158,7 +162,10 @@ fn tank_2d_with_a_submerged_box_lid() {
     let case = common::case("hydrostatic_lid_2d.yaml", &[]);
     let (s, sim) = run_still::<2>(&case, 1000);
     assert_still("submerged box", &s);
-    let f = sim.surface_force(|s| s == 1);
+    let forces = sim.body_forces();
+    let f = forces[1].surface;
+    let pair = forces[1].pair.total();
+    eprintln!("box: pair force {:?}", pair.as_slice());
     let buoyancy = sim.par.rho0 * case.fluid.gravity * 0.3 * 0.2;
     eprintln!("box: F = {:?}, buoyancy = {buoyancy}", f.as_slice());
     assert!(

@@ -38,8 +38,10 @@ fn a_2d_case_slices_the_girder_and_builds_its_shell() {
     let (fluid, walls, report) = scenario::build::<2>(&case, support).expect("builds");
     let girder: Vec<usize> = (0..walls.len()).filter(|&w| walls.solid[w] == 1).collect();
     assert!(!girder.is_empty() && fluid.len() == report.fluid);
+    // Side tags only on a solid with a part thinner than the support (ARCHITECTURE, forces).
+    let sided = section.thinnest() < support;
     for &w in &girder {
-        assert_ne!(walls.side[w], NO_SIDE);
+        assert_eq!(walls.side[w] != NO_SIDE, sided, "side tag of wall {w}");
         assert!(walls.dist[w] > 0.0 && walls.dist[w] < support);
         let x = walls.pos[w];
         assert!(

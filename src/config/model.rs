@@ -32,6 +32,8 @@ pub struct Case {
     pub dimension: usize,
     pub fluid: Fluid,
     pub walls: Vec<Solid>,
+    /// One name per wall (`walls[i].name`, default `wall<i>`), unique: the column prefix in forces.csv.
+    pub wall_names: Vec<String>,
     pub domain: Domain,
     pub resolution: Resolution,
     pub simulate: Simulate,

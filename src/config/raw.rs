@@ -100,6 +100,8 @@ pub struct Region {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Wall {
+    /// The body's name in forces.csv (default `wall<i>`).
+    pub name: Option<String>,
     pub tank: Option<Tank>,
     pub r#box: Option<SolidBox>,
     pub plane: Option<Plane>,

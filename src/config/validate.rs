@@ -49,6 +49,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         .enumerate()
         .map(|(i, wall)| solid(wall, &root.key("walls").index(i), dimension, file))
         .collect::<Checked<Vec<_>>>()?;
+    let wall_names = wall_names(&raw.walls, &root.key("walls"))?;
     let no_domain = raw::Domain::default();
     let domain = domain(
         raw.domain.as_ref().unwrap_or(&no_domain),
@@ -72,6 +73,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         dimension,
         fluid,
         walls,
+        wall_names,
         domain,
         resolution,
         simulate,
@@ -143,6 +145,27 @@ pub fn bounds(
         ));
     }
     Ok((lo, hi))
+}
+
+/// `walls[i].name` or `wall<i>`, unique among the walls.
+fn wall_names(raw: &[raw::Wall], path: &YamlPath) -> Checked<Vec<String>> {
+    let mut seen = HashSet::new();
+    let mut names = Vec::with_capacity(raw.len());
+    for (i, wall) in raw.iter().enumerate() {
+        let path = path.index(i).key("name");
+        let name = match &wall.name {
+            Some(given) => name(given, &path)?,
+            None => format!("wall{i}"),
+        };
+        if !seen.insert(name.clone()) {
+            return Err(Issue::new(
+                &path,
+                format!("expected a unique wall name, got \"{name}\" a second time"),
+            ));
+        }
+        names.push(name);
+    }
+    Ok(names)
 }
 
 fn solid(raw: &raw::Wall, path: &YamlPath, dim: usize, file: &Path) -> Checked<model::Solid> {

@@ -12,12 +12,14 @@ mod meshio;
 mod sdf;
 mod section;
 pub mod stl;
+mod surface;
 mod transform;
 
 pub use checks::PLAUSIBLE_SIZE;
 pub use mesh::MeshSolid;
 pub use sdf::{Shape, Solids};
 pub use section::{Section, SectionMass, Segment};
+pub use surface::{samples as surface_samples, SurfaceSample};
 pub use transform::{Placement, Units};
 
 use std::path::{Path, PathBuf};

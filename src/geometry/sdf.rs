@@ -93,6 +93,15 @@ impl<const D: usize> Shape<D> {
         }
     }
 
+    /// The thinnest part of a mesh or section (a plate's thickness); None for analytic shapes.
+    pub fn thinnest(&self) -> Option<f64> {
+        match self {
+            Shape::Mesh(mesh) => Some(mesh.thinnest()),
+            Shape::Section(section) => Some(section.thinnest()),
+            _ => None,
+        }
+    }
+
     /// (signed distance, unit normal into the fluid) at x.
     pub fn distance(&self, x: &Vector<D>) -> (f64, Vector<D>) {
         let (s, n, _) = self.distance_side(x);

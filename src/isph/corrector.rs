@@ -14,7 +14,6 @@ pub fn pressure_accel<const D: usize>(
     p: &[f64],
     walls: &WallSet<D>,
 ) -> Vec<Vector<D>> {
-    let hold = 0.5 * par.accel.norm();
     (0..nb.n_fluid)
         .into_par_iter()
         .map(|i| {
@@ -23,7 +22,7 @@ pub fn pressure_accel<const D: usize>(
             let mut m = Matrix::<D>::zeros();
             for &j in nb.fluid.of(i) {
                 let j = j as usize;
-                if j == i || (nb.is_wall(j) && !walls.bears(j - nb.n_fluid, hold)) {
+                if !in_gradient(par, nb, walls, i, j) {
                     continue;
                 }
                 let rij = par.periodic.displacement(&xi, &nb.all_pos[j]);
@@ -44,6 +43,18 @@ pub fn pressure_accel<const D: usize>(
             l * g / par.rho0
         })
         .collect()
+}
+
+/// Whether neighbour j enters the pressure gradient of fluid particle i: fluid, and walls
+/// that bear the water (dry walls are air).
+pub(super) fn in_gradient<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    i: usize,
+    j: usize,
+) -> bool {
+    j != i && (!nb.is_wall(j) || walls.bears(j - nb.n_fluid, 0.5 * par.accel.norm()))
 }
 
 /// L = M⁻¹ for the moment matrix M = Σ_j V x_ji ⊗ ∇W_ij (M = I on a full lattice); the identity

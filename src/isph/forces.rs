@@ -1,8 +1,13 @@
-//! Force of the fluid on the walls: the sum of the fluid–wall pair forces with the operators of
-//! the corrector (symmetric pressure gradient) and the predictor (Morris viscosity), so that in
-//! equilibrium the walls carry exactly the weight of the water (action = reaction per pair).
-//! 2D forces are per unit width.
+//! Force of the fluid on each solid (DESIGN §2): the fluid–wall pair forces summed over the
+//! solid's wall particles, with their moment about the solid's centre. Pressure pairs in the
+//! symmetric form −m V (p_i + p_j)/ρ₀ ∇W_ij over the neighbours the corrector's gradient sums
+//! over (wet walls), so action equals reaction per pair; the corrector's own form (the
+//! kernel-corrected difference, ARCHITECTURE departure 2) has no pair decomposition that
+//! gives the force on a body: its pairs carry p_j − p_i, so a uniform pressure around a
+//! body would push it with nothing (a submerged box got −0.20 ρgV). Viscous pairs
+//! with the predictor's Morris operator. 2D forces and moments are per unit width.
 
+use super::corrector::in_gradient;
 use super::{Neighborhood, Params};
 use crate::particles::WallSet;
 use crate::Vector;
@@ -12,6 +17,9 @@ use rayon::prelude::*;
 pub struct WallForce<const D: usize> {
     pub pressure: Vector<D>,
     pub viscous: Vector<D>,
+    /// Moment of the total force about the solid's centre: (M_x, M_y, M_z); in 2D (x–z plane)
+    /// only M_y = r_z F_x − r_x F_z, positive turning +z towards +x.
+    pub moment: [f64; 3],
 }
 
 impl<const D: usize> WallForce<D> {
@@ -20,7 +28,50 @@ impl<const D: usize> WallForce<D> {
     }
 }
 
-/// Force on the wall particles selected by `select(w)`; `p` holds fluid then wall pressures.
+/// r × F in 3D; in the x–z plane (components 0 and 1) the y component, r_z F_x − r_x F_z.
+pub fn moment<const D: usize>(r: &Vector<D>, f: &Vector<D>) -> [f64; 3] {
+    if D == 2 {
+        [0.0, r[1] * f[0] - r[0] * f[1], 0.0]
+    } else {
+        [
+            r[1] * f[2] - r[2] * f[1],
+            r[2] * f[0] - r[0] * f[2],
+            r[0] * f[1] - r[1] * f[0],
+        ]
+    }
+}
+
+/// κ: the symmetric pressure pairs of a uniform pressure p across a flat face of the lattice
+/// push with κ p per unit area, not p (the lattice sums of W and ∇W differ from the
+/// continuum's: κ = 0.9923 for Wendland C2, h = 1.5 d₀, in 2D; the still box got 0.9923 ρgV
+/// before this normalisation). The pressure pair force is divided by κ, so it is exact for a
+/// uniform and, by the symmetry of the pairs about the face, a linear pressure on flat faces.
+pub fn lattice_face_flux<const D: usize>(par: &Params<D>) -> f64 {
+    let n = (par.radius / par.d0).ceil() as i64 + 1;
+    let lateral = (2 * n + 1).pow(D as u32 - 1);
+    let mut sum = 0.0;
+    for l in 0..lateral {
+        // Lateral lattice offset of the fluid point, in −n..=n on each of the D − 1 axes.
+        let mut x = Vector::<D>::zeros();
+        let mut rest = l;
+        for axis in 0..D - 1 {
+            x[axis] = ((rest % (2 * n + 1)) - n) as f64 * par.d0;
+            rest /= 2 * n + 1;
+        }
+        for k in 0..n {
+            for m in 0..n {
+                x[D - 1] = (k + m + 1) as f64 * par.d0;
+                let g = par.kernel.grad(&x, x.norm());
+                sum -= g[D - 1] * 2.0 * par.mass * par.volume / par.rho0;
+            }
+        }
+    }
+    sum / par.d0.powi(D as i32 - 1)
+}
+
+/// Forces on the wall particles of solid `body`, moments about `centre`; `p` holds fluid then
+/// wall pressures.
+#[allow(clippy::too_many_arguments)]
 pub fn wall_forces<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
@@ -28,34 +79,88 @@ pub fn wall_forces<const D: usize>(
     vel: &[Vector<D>],
     walls: &WallSet<D>,
     nu_t: &[f64],
-    select: impl Fn(usize) -> bool + Sync,
+    body: u16,
+    centre: &Vector<D>,
 ) -> WallForce<D> {
     let nf = nb.n_fluid;
-    let m = par.mass;
+    let kappa = lattice_face_flux(par);
+    let of_body = |j: usize| nb.is_wall(j) && walls.solid[j - nf] == body;
     let per_particle = |i: usize| {
+        // F_p, F_v (D components each), then the moments of the two.
+        let mut out = [0.0; 12];
+        if !nb.fluid.of(i).iter().any(|&j| of_body(j as usize)) {
+            return out;
+        }
         let xi = nb.all_pos[i];
         let mut fp = Vector::<D>::zeros();
         let mut fv = Vector::<D>::zeros();
+        let mut mom = [[0.0; 3]; 2];
+        let mut add_moment = |part: usize, j: usize, f: &Vector<D>| {
+            let m = moment(&(nb.all_pos[j] - centre), f);
+            (0..3).for_each(|k| mom[part][k] += m[k]);
+        };
         for &j in nb.fluid.of(i) {
             let j = j as usize;
-            if !nb.is_wall(j) || !select(j - nf) {
+            if !of_body(j) {
                 continue;
             }
             let rij = par.periodic.displacement(&xi, &nb.all_pos[j]);
             let r = rij.norm();
-            // Fluid i feels −m V (p_i + p_j)/ρ₀ ∇W_ij; the wall feels the opposite.
-            fp += par.kernel.grad(&rij, r) * (m * par.volume * (p[i] + p[j]) / par.rho0);
+            if in_gradient(par, nb, walls, i, j) {
+                // Fluid i feels −m V (p_i + p_j)/ρ₀ ∇W_ij; the wall the opposite.
+                let pair =
+                    par.kernel.grad(&rij, r) * (par.mass * par.volume * (p[i] + p[j]) / par.rho0);
+                fp += pair;
+                add_moment(0, j, &pair);
+            }
             let nu = par.nu + nu_t[i];
             let f = par.kernel.laplacian_weight(r);
-            fv -= (vel[i] - walls.vel_visc[j - nf]) * (m * par.volume * 2.0 * nu * f);
+            let pair = -(vel[i] - walls.vel_visc[j - nf]) * (par.mass * par.volume * 2.0 * nu * f);
+            fv += pair;
+            add_moment(1, j, &pair);
         }
-        [fp, fv]
+        out[..D].copy_from_slice(fp.as_slice());
+        out[D..2 * D].copy_from_slice(fv.as_slice());
+        out[2 * D..2 * D + 3].copy_from_slice(&mom[0]);
+        out[2 * D + 3..2 * D + 6].copy_from_slice(&mom[1]);
+        out
     };
-    let parts: Vec<[Vector<D>; 2]> = (0..nf).into_par_iter().map(per_particle).collect();
-    let fp = crate::reduce::sum_vec(nf, |i| parts[i][0]);
-    let fv = crate::reduce::sum_vec(nf, |i| parts[i][1]);
+    let parts: Vec<[f64; 12]> = (0..nf).into_par_iter().map(per_particle).collect();
+    let sum = |k: usize| crate::reduce::sum(nf, |i| parts[i][k]);
     WallForce {
-        pressure: fp,
-        viscous: fv,
+        pressure: Vector::<D>::from_fn(|k, _| sum(k) / kappa),
+        viscous: Vector::<D>::from_fn(|k, _| sum(D + k)),
+        moment: [0, 1, 2].map(|k| sum(2 * D + k) / kappa + sum(2 * D + 3 + k)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::load_case;
+
+    /// κ from its two lattice factors: 2D Wendland C2 at h = 1.5 d₀ has Σ V₀∇W flux 0.99740
+    /// across a flat face (a direct sum) over the lattice kernel sum 1.00514.
+    #[test]
+    fn lattice_face_flux_of_the_default_kernel() {
+        let case = load_case(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/hydrostatic_2d.yaml"),
+            &[],
+        )
+        .unwrap();
+        let par = Params::<2>::from_case(&case);
+        let kappa = lattice_face_flux(&par);
+        assert!((kappa - 0.99740 / 1.00514).abs() < 2e-5, "{kappa}");
+    }
+
+    #[test]
+    fn moment_is_r_cross_f_and_its_y_component_in_the_xz_plane() {
+        let m3 = moment(
+            &Vector::<3>::new(1.0, 0.0, 2.0),
+            &Vector::<3>::new(3.0, 0.0, 0.0),
+        );
+        assert_eq!(m3, [0.0, 6.0, 0.0]);
+        let m2 = moment(&Vector::<2>::new(1.0, 2.0), &Vector::<2>::new(3.0, 0.0));
+        assert_eq!(m2, [0.0, 6.0, 0.0]);
     }
 }

@@ -16,7 +16,7 @@ mod step;
 mod timestep;
 
 pub use density::density_and_surface;
-pub use forces::{wall_forces, WallForce};
+pub use forces::{moment, wall_forces, WallForce};
 pub use health::BlowUpError;
 pub use neighborhood::Neighborhood;
 pub use params::{lattice_kernel_sum, GradientForm, Params};

@@ -3,6 +3,7 @@
 //! writes exactly what an uninterrupted one would.
 
 use crate::config::model::{Case, GaugeKind};
+use crate::forces::BodyForce;
 use crate::io::binary::{Reader, Writer};
 use crate::io::state_codec::{decode_pvd, decode_table, encode_pvd, encode_table};
 use crate::io::{self, CsvTable, IoError, PvdCollection};
@@ -72,17 +73,51 @@ fn gauge_columns(case: &Case) -> Vec<String> {
     cols
 }
 
-fn force_columns(dim: usize) -> Vec<String> {
-    let axes: &[&str] = if dim == 2 {
-        &["x", "z"]
+/// forces.csv: t, then per solid b (the case's wall names): the total pair force and its
+/// moment `b_Fx, b_Fz, b_My` (3D: `b_Fx, b_Fy, b_Fz, b_Mx, b_My, b_Mz`), its pressure and
+/// viscous parts `b_Fx_p …`, `b_Fx_v …`, and the surface integral with its moment `b_Fx_s …`.
+/// Forces on the solid (by the fluid) in N (2D: N/m), moments about the solid's centre.
+fn force_columns(case: &Case) -> Vec<String> {
+    let (axes, moments): (&[&str], &[&str]) = if case.dimension == 2 {
+        (&["x", "z"], &["y"])
     } else {
-        &["x", "y", "z"]
+        (&["x", "y", "z"], &["x", "y", "z"])
     };
     let mut c = vec!["t".to_string()];
-    for part in ["pressure", "viscous"] {
-        c.extend(axes.iter().map(|a| format!("walls_f{a}_{part}")));
+    for b in &case.wall_names {
+        let names = |kind: &str, of: &[&str], suffix: &str| -> Vec<String> {
+            of.iter()
+                .map(|a| format!("{b}_{kind}{a}{suffix}"))
+                .collect()
+        };
+        let forces = |suffix: &str| names("F", axes, suffix);
+        let torques = |suffix: &str| names("M", moments, suffix);
+        for part in [
+            forces(""),
+            torques(""),
+            forces("_p"),
+            forces("_v"),
+            forces("_s"),
+            torques("_s"),
+        ] {
+            c.extend(part);
+        }
     }
     c
+}
+
+/// The values of [`force_columns`] at one time.
+fn force_row<const D: usize>(time: f64, forces: &[BodyForce<D>]) -> Vec<f64> {
+    let moments = |m: &[f64; 3]| if D == 2 { vec![m[1]] } else { m.to_vec() };
+    let mut row = vec![time];
+    for f in forces {
+        row.extend(f.pair.total().iter());
+        row.extend(moments(&f.pair.moment));
+        row.extend(f.pair.pressure.iter().chain(f.pair.viscous.iter()));
+        row.extend(f.surface.iter());
+        row.extend(moments(&f.surface_moment));
+    }
+    row
 }
 
 /// The name of frame `k`, and the frame index of a file name.
@@ -104,7 +139,7 @@ impl Outputs {
             pvd: PvdCollection::new(),
             solver: CsvTable::new(&SOLVER_COLUMNS),
             gauges: CsvTable::new(&gauge_columns(case)),
-            forces: CsvTable::new(&force_columns(case.dimension)),
+            forces: CsvTable::new(&force_columns(case)),
             counters: Counters {
                 frame: 0,
                 next_frame: 0.0,
@@ -169,11 +204,7 @@ impl Outputs {
             row.extend(sim.gauge(g));
         }
         self.gauges.push_row(&row);
-        let f = sim.wall_force(|_| true);
-        let mut row = vec![time];
-        row.extend(f.pressure.iter());
-        row.extend(f.viscous.iter());
-        self.forces.push_row(&row);
+        self.forces.push_row(&force_row(time, &sim.body_forces()));
         let name = frame_name(self.counters.frame);
         io::write_vtu(&dir.join(&name), &sim.state.fluid.point_cloud())?;
         self.pvd.push(time, name);

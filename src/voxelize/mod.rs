@@ -11,7 +11,7 @@ mod lattice;
 pub use lattice::Lattice;
 
 use crate::geometry::{Shape, Solids};
-use crate::particles::WallSet;
+use crate::particles::{WallSet, NO_SIDE};
 use crate::Vector;
 use rayon::prelude::*;
 
@@ -27,6 +27,14 @@ pub fn walls<const D: usize>(
     if solids.shapes.is_empty() {
         return walls;
     }
+    // Side tags only where a part is thinner than the support: elsewhere no fluid particle
+    // reaches a wall particle through the solid, and dropping pairs by tag near convex
+    // corners would cost force accuracy (a rotated box's pair force was 4 % off, issue 5).
+    let sided: Vec<bool> = solids
+        .shapes
+        .iter()
+        .map(|s| s.thinnest().is_some_and(|t| t < support))
+        .collect();
     let kept: Vec<_> = lattice
         .points_in(lo, hi)
         .into_par_iter()
@@ -34,6 +42,7 @@ pub fn walls<const D: usize>(
             let x = lattice.point(&idx);
             let (s, n, k, side) = solids.distance_side(&x)?;
             let filled = solids.filled.get(k).copied().unwrap_or(false);
+            let side = if sided[k] { side } else { NO_SIDE };
             (s < 0.0 && (-s < support || filled)).then_some((x, n, -s, k as u16, side))
         })
         .collect();

@@ -1,0 +1,139 @@
+//! The surface integral F = −∮ p n̂ dA of the pressure at a solid's face, the cross-check of
+//! the pair forces (DESIGN §2). The face pressure of wall particle w is the Neumann
+//! extrapolation half-way to its marker, p_w + ρ₀ f_v·(x − x_w) at the face point x
+//! (= p_v − dρ₀ f_v·n̂ there, eq. 16). Analytic solids are integrated on the wall lattice;
+//! meshes and 2D sections at area-weighted surface samples (geometry::surface_samples), each
+//! taking the Shepard mean of that extrapolation over the wet wall particles of its side.
+
+use crate::geometry::{surface_samples, Shape, Solids, SurfaceSample};
+use crate::isph::{moment, Params};
+use crate::neighbors::CellGrid;
+use crate::particles::WallSet;
+use crate::Vector;
+
+/// Surface samples of every mesh solid, made once (fixed solids; issue 6 moves them).
+pub struct SurfaceIntegral<const D: usize> {
+    samples: Vec<Option<Vec<SurfaceSample<D>>>>,
+}
+
+impl<const D: usize> SurfaceIntegral<D> {
+    /// Samples d₀/2 apart, so every sample has first-layer wall particles within the support.
+    pub fn new(solids: &Solids<D>, d0: f64) -> Self {
+        SurfaceIntegral {
+            samples: solids
+                .shapes
+                .iter()
+                .map(|s| surface_samples(s, 0.5 * d0))
+                .collect(),
+        }
+    }
+
+    /// (force, moment about `centre`) on solid `body`.
+    pub fn force(
+        &self,
+        par: &Params<D>,
+        solids: &Solids<D>,
+        walls: &WallSet<D>,
+        body: u16,
+        centre: &Vector<D>,
+    ) -> (Vector<D>, [f64; 3]) {
+        let mut f = Vector::<D>::zeros();
+        let mut m = [0.0; 3];
+        let mut add = |x: Vector<D>, df: Vector<D>| {
+            f += df;
+            let dm = moment(&(x - centre), &df);
+            (0..3).for_each(|k| m[k] += dm[k]);
+        };
+        match &self.samples[body as usize] {
+            Some(samples) => sampled(par, walls, body, samples, &mut add),
+            None => lattice(par, solids, walls, body, &mut add),
+        }
+        (f, m)
+    }
+}
+
+/// p at the face point x from wall particle k: the Neumann extrapolation of eq. 16.
+fn face_pressure<const D: usize>(par: &Params<D>, w: &WallSet<D>, k: usize, x: &Vector<D>) -> f64 {
+    w.p[k] + par.rho0 * w.f_marker[k].dot(&(x - w.pos[k]))
+}
+
+fn sampled<const D: usize>(
+    par: &Params<D>,
+    w: &WallSet<D>,
+    body: u16,
+    samples: &[SurfaceSample<D>],
+    add: &mut impl FnMut(Vector<D>, Vector<D>),
+) {
+    let grid = CellGrid::new(&w.pos, par.radius, &par.periodic);
+    let mut near = Vec::new();
+    for s in samples {
+        grid.neighbors_into(&s.x, &mut near);
+        let (mut sum, mut weight) = (0.0, 0.0);
+        for &k in &near {
+            let k = k as usize;
+            // Wet particles of this solid on this side (a thin plate's other face has the
+            // opposite normal); dry ones stand for air, p = 0.
+            if w.solid[k] != body || w.dry[k] || w.normal[k].dot(&s.normal) <= 0.0 {
+                continue;
+            }
+            let wk = par
+                .kernel
+                .w(par.periodic.displacement(&s.x, &w.pos[k]).norm());
+            sum += wk * face_pressure(par, w, k, &s.x);
+            weight += wk;
+        }
+        if weight > 0.0 {
+            add(s.x, -s.normal * (sum / weight * s.area));
+        }
+    }
+}
+
+/// Flat faces of boxes and tanks: each first-layer wall particle stands for an area d₀^(D−1)
+/// of every face it lies d₀/2 behind (a particle in a box's corner for both faces); under an
+/// inclined plane every wall particle less than d₀ deep for the area d₀^(D−1) at its face
+/// point.
+fn lattice<const D: usize>(
+    par: &Params<D>,
+    solids: &Solids<D>,
+    w: &WallSet<D>,
+    body: u16,
+    add: &mut impl FnMut(Vector<D>, Vector<D>),
+) {
+    let d0 = par.d0;
+    let area = d0.powi(D as i32 - 1);
+    let on_face = |x: Vector<D>| {
+        solids
+            .distance(&x)
+            .is_some_and(|(s, _, _)| s.abs() < 1e-9 * d0)
+    };
+    let plane = matches!(solids.shapes[body as usize], Shape::Plane { .. });
+    for k in (0..w.len()).filter(|&k| w.solid[k] == body) {
+        if plane {
+            // Under an inclined plane the lattice points with 0 < d < d₀ are d₀^(D−1)-dense
+            // per unit area.
+            let face = w.pos[k] + w.normal[k] * w.dist[k];
+            if w.dist[k] < d0 && on_face(face) {
+                add(
+                    face,
+                    -w.normal[k] * (face_pressure(par, w, k, &face) * area),
+                );
+            }
+            continue;
+        }
+        for axis in 0..D {
+            for sign in [-1.0, 1.0] {
+                let mut e = Vector::<D>::zeros();
+                e[axis] = sign;
+                // The face point d₀/2 away, with fluid lattice d₀/2 beyond it.
+                let face = w.pos[k] + e * (0.5 * d0);
+                if on_face(face)
+                    && solids
+                        .distance(&(w.pos[k] + e * d0))
+                        .is_some_and(|(s, _, _)| s > 0.0)
+                {
+                    add(face, -e * (face_pressure(par, w, k, &face) * area));
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,58 @@
+//! Forces on a fixed solid (issue 5): still water around a submerged box that is rotated and
+//! off the tank's centre line, so that no symmetry cancels an error.
+
+mod common;
+
+use washout::config::model::Solid;
+use washout::simulation::Simulation;
+
+/// Archimedes in 2D: F_z = ρ g A per unit width, F_x = 0, from both force evaluations.
+/// Tolerances (issue 5): 1 % of the buoyancy for each component — the hydrostatic tests hold
+/// the pressure field to 1e-5 (tests/hydrostatic.rs), so what remains is the discretisation
+/// of the force on a staircase of wall particles under a 20° face — and 2 % between the pair
+/// forces and the surface integral, which discretise the same force differently.
+#[test]
+fn submerged_rotated_box_feels_its_buoyancy() {
+    let case = common::case("buoyancy_box_2d.yaml", &[]);
+    let Solid::Mesh(wall) = &case.walls[1] else {
+        panic!("the box is a mesh")
+    };
+    // The section's exact area (0.08 m²), not the particles'.
+    let area = wall.geometry.section.as_ref().unwrap().area();
+    let buoyancy = case.fluid.density * case.fluid.gravity * area;
+    let mut sim = Simulation::<2>::new(&case).unwrap();
+    for step in 0..200 {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+        if step % 50 == 49 {
+            let f = sim.body_forces()[1];
+            eprintln!(
+                "step {} t {:.4}: pair {:?} surface {:?} / {buoyancy}, u_max {:.2e}",
+                step + 1,
+                sim.state.time,
+                (f.pair.total() / buoyancy).as_slice(),
+                (f.surface / buoyancy).as_slice(),
+                sim.state.fluid.max_speed()
+            );
+        }
+    }
+    let f = sim.body_forces()[1];
+    for (name, force) in [("pair", f.pair.total()), ("surface", f.surface)] {
+        assert!(
+            (force[1] / buoyancy - 1.0).abs() < 0.01,
+            "{name}: lift {} vs buoyancy {buoyancy}",
+            force[1]
+        );
+        assert!(
+            force[0].abs() < 0.01 * buoyancy,
+            "{name}: horizontal force {} vs buoyancy {buoyancy}",
+            force[0]
+        );
+    }
+    let gap = (f.pair.total() - f.surface).norm() / f.surface.norm();
+    assert!(gap < 0.02, "pair and surface forces differ by {gap}");
+    // The buoyancy acts through the centroid of the displaced water, the box's own centroid
+    // (the moment's reference point): no moment, within 1 % of buoyancy × the box's width.
+    for (name, m) in [("pair", f.pair.moment[1]), ("surface", f.surface_moment[1])] {
+        assert!(m.abs() < 0.01 * buoyancy * 0.4, "{name}: moment {m}");
+    }
+}
