@@ -9,6 +9,7 @@ pub mod calibrate;
 pub mod check;
 pub mod cli;
 pub mod config;
+pub mod design;
 pub mod fuzz;
 pub mod geometry;
 pub mod interrupt;

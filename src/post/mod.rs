@@ -11,6 +11,7 @@ pub mod froude;
 pub mod peaks;
 pub mod resample;
 pub mod section;
+pub mod verdict;
 
 pub use butterworth::{Butterworth, Cutoff};
 pub use error::PostError;
@@ -20,6 +21,7 @@ pub use froude::froude_cutoff;
 pub use peaks::{extremes, first_exceeding, trapezoid, Extremes, Peak};
 pub use resample::{resample, Uniform};
 pub use section::Section;
+pub use verdict::{verdict, Loads, Mode, ModeVerdict, Supports};
 
 #[cfg(test)]
 mod test_signal;
