@@ -31,6 +31,11 @@ simulate:
   alpha: 0.1
   turbulence: sps
   shifting: { coefficient: 2.0, max_fraction: 0.1 }
+post:
+  # The forces on the tank's walls, filtered as the paper filters flume-scale forces (15 Hz per
+  # pass); no girder here, so no design comparison or verdict.
+  cutoff_hz: 15
+  order: 4
 output:
   frame_interval: 0.02
   gauges:

@@ -13,7 +13,13 @@ pub fn exit_code(e: &anyhow::Error) -> i32 {
     let voxelize = e.downcast_ref::<VoxelizeError>();
     if e.downcast_ref::<crate::interrupt::Interrupted>().is_some() {
         crate::interrupt::EXIT_CODE
+    } else if matches!(
+        e.downcast_ref::<stages::post::PostStageError>(),
+        Some(stages::post::PostStageError::Io(_))
+    ) {
+        4
     } else if e.downcast_ref::<ConfigError>().is_some()
+        || e.downcast_ref::<stages::post::PostStageError>().is_some()
         || e.downcast_ref::<crate::scenario::SetupError>().is_some()
         || e.downcast_ref::<crate::io::checkpoint::CheckpointError>()
             .is_some()
@@ -127,6 +133,8 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, resume: Resume) -> anyhow:
     // When checkpoints are written does not change them, so it is not.
     let mut key = case.clone();
     key.simulate.checkpoint = Default::default();
+    // Nor do the post and report settings.
+    key.post = None;
     // The voxelize stage's particles, when used, are an input too (by their file's checksum).
     let threads = rayon::current_num_threads();
     let particles = stages::handoff::Source::find(case, out)?;
@@ -172,6 +180,47 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, resume: Resume) -> anyhow:
     Ok(())
 }
 
+fn post_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
+    let sim_dir = stages::stage_dir(out, &case.name, "simulate");
+    let dir = stages::stage_dir(out, &case.name, "post");
+    let hash = stages::post::input_hash(case, &sim_dir)?;
+    if !begin_stage("post", &dir, hash, cli, force)? {
+        return Ok(());
+    }
+    let s = stages::post::run(case, &sim_dir, &dir)?;
+    let fails: Vec<String> = s
+        .verdicts
+        .iter()
+        .flat_map(|(b, modes)| {
+            modes
+                .iter()
+                .filter(|m| m.fails())
+                .map(move |m| format!("{b} {}", m.mode.name()))
+        })
+        .collect();
+    let run = serde_json::json!({"bodies": s.bodies, "samples": s.samples,
+        "sample_rate_hz": s.sample_rate, "design_cutoff_hz": s.design_cutoff,
+        "verdict_fails": fails});
+    stages::mark_complete(&dir, hash, run)?;
+    if !cli.quiet {
+        let verdict = match (s.verdicts.is_empty(), fails.is_empty()) {
+            (true, _) => String::new(),
+            (false, true) => "; verdict: holds".into(),
+            (false, false) => format!("; verdict: fails ({})", fails.join(", ")),
+        };
+        println!(
+            "post: {} bodies ({}), {} samples filtered at {:.0} Hz with a {} Hz cutoff per pass{verdict}, in {}",
+            s.bodies.len(),
+            s.bodies.join(", "),
+            s.samples,
+            s.sample_rate,
+            s.design_cutoff,
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     if let Some(n) = cli.threads {
         rayon::ThreadPoolBuilder::new()
@@ -196,6 +245,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                     config::model::StageName::Simulate => {
                         simulate_stage(&case, &cli.out, &cli, Resume::IfPossible)?
                     }
+                    config::model::StageName::Post => post_stage(&case, &cli.out, &cli, false)?,
+                    config::model::StageName::Report => report_stage(&case, &cli.out, &cli, false)?,
                 }
             }
             Ok(())
@@ -212,6 +263,14 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                 Resume::Never
             };
             simulate_stage(&case, &cli.out, &cli, resume)
+        }
+        Command::Post { file } => {
+            let case = config::load_case(file, &overrides)?;
+            post_stage(&case, &cli.out, &cli, true)
+        }
+        Command::Report { file } => {
+            let case = config::load_case(file, &overrides)?;
+            report_stage(&case, &cli.out, &cli, true)
         }
         Command::Check { file } => {
             let case = if is_case_file(file) {
@@ -249,4 +308,25 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             Ok(())
         }
     }
+}
+
+fn report_stage(case: &Case, out: &Path, cli: &Cli, force: bool) -> anyhow::Result<()> {
+    let sim_dir = stages::stage_dir(out, &case.name, "simulate");
+    let post_dir = stages::stage_dir(out, &case.name, "post");
+    let dir = stages::stage_dir(out, &case.name, "report");
+    let hash = stages::report::input_hash(case, &sim_dir, &post_dir)?;
+    if !begin_stage("report", &dir, hash, cli, force)? {
+        return Ok(());
+    }
+    let plots = stages::report::run(case, &sim_dir, &post_dir, &dir)?;
+    stages::mark_complete(&dir, hash, serde_json::json!({"plots": plots}))?;
+    if !cli.quiet {
+        println!(
+            "report: {} and {} with {plots} plots, in {}",
+            stages::report::MARKDOWN,
+            stages::report::HTML,
+            dir.display()
+        );
+    }
+    Ok(())
 }

@@ -1,4 +1,4 @@
-//! Command line (clap): `washout run|voxelize|simulate [--resume]|check|calibrate|bench` with global `--out`,
+//! Command line (clap): `washout run|voxelize|simulate [--resume]|post|report|check|calibrate|bench` with global `--out`,
 //! `--threads`, `--set PATH=VALUE`, `-v/-q`.
 
 use clap::{Parser, Subcommand};
@@ -46,6 +46,10 @@ pub enum Command {
         #[arg(long)]
         resume: bool,
     },
+    /// Run the post stage of one case: filtered forces, peaks, impulses, design comparison, verdict.
+    Post { file: PathBuf },
+    /// Run the report stage of one case: report.md and a self-contained report.html with plots.
+    Report { file: PathBuf },
     /// Validate a pipeline or case file and print what it will cost, without running it.
     Check { file: PathBuf },
     /// Sweep the density-relaxation α on a still tank started from a jittered lattice.

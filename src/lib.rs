@@ -21,6 +21,7 @@ pub mod neighbors;
 pub mod particles;
 pub mod post;
 pub mod reduce;
+pub mod report;
 pub mod scenario;
 pub mod simulation;
 pub mod stages;

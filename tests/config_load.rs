@@ -218,7 +218,7 @@ fn pipeline_errors() {
         .to_string();
     assert!(
         message.ends_with(
-            "bad_stage.yaml:3: stages[1]: expected one of: voxelize, simulate; got \"mesh\""
+            "bad_stage.yaml:3: stages[1]: expected one of: voxelize, simulate, post, report; got \"mesh\""
         ),
         "{message}"
     );
@@ -260,4 +260,28 @@ fn alias_expansion_is_bounded() {
         let msg = err.to_string();
         assert!(msg.contains(expected), "{msg}");
     }
+}
+
+#[test]
+fn post_section_loads_with_defaults() {
+    use washout::config::model::DesignSpeed;
+    let case = load_case(&fixture("good/post_girder_2d.yaml"), &[]).unwrap();
+    let post = case.post.expect("post section");
+    assert_eq!(post.cutoff_hz, 15.0);
+    assert_eq!(post.order, 4);
+    assert_eq!(post.body.as_deref(), Some("girder"));
+    let design = post.design.unwrap();
+    assert_eq!((design.width, design.depth, design.span), (0.2, 0.05, 1.0));
+    assert_eq!(design.speed, DesignSpeed::Gauge("u_up".into()));
+    let s = post.supports.unwrap();
+    assert!((s.weight - 2500.0 * 9.81 * 0.01).abs() < 1e-9, "{s:?}");
+    assert_eq!(s.anchor_capacity, 100.0);
+    // centre_arm defaults to weight_arm.
+    assert_eq!(
+        (s.weight_arm, s.centre_arm, s.centre_height),
+        (0.1, 0.1, 0.025)
+    );
+    // Without the section: None; the simulate settings are unchanged by it.
+    let plain = load_case(&fixture("good/dam_break_2d.yaml"), &[]).unwrap();
+    assert_eq!(plain.post, None);
 }

@@ -33,6 +33,9 @@ pub enum Unit {
     Acceleration,
     Speed,
     Degree,
+    Frequency,
+    Force,
+    Area,
 }
 
 impl Unit {
@@ -46,6 +49,9 @@ impl Unit {
             Unit::Acceleration => "a number in m/s2 (SI)",
             Unit::Speed => "a number in m/s (SI)",
             Unit::Degree => "a number in degrees",
+            Unit::Frequency => "a number in Hz",
+            Unit::Force => "a number in N (N per metre of span in 2D)",
+            Unit::Area => "a number in m2",
         }
     }
 }

@@ -12,6 +12,7 @@ mod mesh;
 pub mod model;
 mod overrides;
 mod path;
+mod post;
 mod raw;
 mod region;
 mod scalar;

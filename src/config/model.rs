@@ -21,6 +21,8 @@ pub struct Pipeline {
 pub enum StageName {
     Voxelize,
     Simulate,
+    Post,
+    Report,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -36,6 +38,8 @@ pub struct Case {
     pub resolution: Resolution,
     pub simulate: Simulate,
     pub output: Output,
+    /// The post and report stages' settings; `None` without a `post:` section.
+    pub post: Option<Post>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -261,4 +265,40 @@ pub struct Output {
     /// Simulated seconds between frames (0: no frames but the first and last).
     pub frame_interval: f64,
     pub gauges: Vec<Gauge>,
+}
+
+/// The post stage's filter, the body it judges and the report's comparisons (`post:`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Post {
+    /// Butterworth design cutoff per pass [Hz] (`post::Cutoff::PerPass`: −6 dB after
+    /// forward–backward filtering; ARCHITECTURE.md, "Force filtering").
+    pub cutoff_hz: f64,
+    /// Butterworth order (default 4).
+    pub order: usize,
+    /// The girder: the body the design comparison and verdict are for (default: every body).
+    pub body: Option<String>,
+    pub design: Option<Design>,
+    /// Supports and weight for the wash-out verdict.
+    pub supports: Option<crate::post::Supports>,
+}
+
+/// The girder's dimensions and the flow speed for the design-code formulas.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Design {
+    /// B: width along the flow [m].
+    pub width: f64,
+    /// D: depth [m].
+    pub depth: f64,
+    /// Span the force acts on [m]; 1 in 2D (forces per metre).
+    pub span: f64,
+    pub speed: DesignSpeed,
+}
+
+/// The flow speed U of the drag formulas.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DesignSpeed {
+    /// Given in the case [m/s].
+    Value(f64),
+    /// The peak horizontal velocity of this velocity gauge.
+    Gauge(String),
 }

@@ -73,6 +73,7 @@ pub struct Case {
     pub resolution: Resolution,
     pub simulate: Simulate,
     pub output: Option<Output>,
+    pub post: Option<Post>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -242,6 +243,40 @@ pub struct Gauge {
     pub name: String,
     pub kind: GaugeKind,
     pub at: Vector,
+}
+
+/// The post and report stages' settings (`post:`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Post {
+    pub cutoff_hz: Num,
+    pub order: Option<Num>,
+    pub body: Option<String>,
+    pub design: Option<Design>,
+    pub supports: Option<Supports>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Design {
+    pub width: Num,
+    pub depth: Num,
+    pub span: Option<Num>,
+    pub velocity: Option<Num>,
+    pub velocity_gauge: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Supports {
+    pub friction: Num,
+    pub anchor_capacity: Option<Num>,
+    pub weight: Option<Num>,
+    pub density: Option<Num>,
+    pub area: Option<Num>,
+    pub weight_arm: Num,
+    pub centre_arm: Option<Num>,
+    pub centre_height: Num,
 }
 
 #[derive(Debug, Deserialize)]

@@ -65,6 +65,11 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         &root.key("output"),
         dimension,
     )?;
+    let post = raw
+        .post
+        .as_ref()
+        .map(|p| super::post::post(p, &root.key("post"), dimension, &output))
+        .transpose()?;
     Ok(model::Case {
         path: file.to_path_buf(),
         name: name(&raw.case, &root.key("case"))?,
@@ -76,6 +81,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         resolution,
         simulate,
         output,
+        post,
     })
 }
 

@@ -9,6 +9,8 @@
 
 pub mod error;
 pub mod fema;
+pub mod girder;
 pub mod jra;
 
 pub use error::DesignError;
+pub use girder::{estimates, Estimate, Girder};

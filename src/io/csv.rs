@@ -96,6 +96,18 @@ pub fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), IoError> {
 /// starting with `#` are skipped; every row must be as wide as the header. The error names the
 /// line.
 pub fn parse_csv(text: &str) -> Result<(Vec<String>, Vec<Vec<f64>>), String> {
+    parse_cells(text, "values", |s| {
+        s.parse::<f64>().map_err(|e| e.to_string())
+    })
+}
+
+/// Parse CSV text with `cell` turning each trimmed cell into a value (`what` names them in
+/// the width error); see [`parse_csv`].
+pub fn parse_cells<T>(
+    text: &str,
+    what: &str,
+    cell: impl Fn(&str) -> Result<T, String>,
+) -> Result<(Vec<String>, Vec<Vec<T>>), String> {
     let mut lines = text
         .lines()
         .enumerate()
@@ -108,12 +120,12 @@ pub fn parse_csv(text: &str) -> Result<(Vec<String>, Vec<Vec<f64>>), String> {
     for (i, line) in lines {
         let row = line
             .split(',')
-            .map(|s| s.trim().parse::<f64>())
-            .collect::<Result<Vec<f64>, _>>()
+            .map(|s| cell(s.trim()))
+            .collect::<Result<Vec<T>, _>>()
             .map_err(|e| format!("line {}: {e}", i + 1))?;
         if row.len() != header.len() {
             return Err(format!(
-                "line {}: {} values for {} columns",
+                "line {}: {} {what} for {} columns",
                 i + 1,
                 row.len(),
                 header.len()

@@ -26,7 +26,7 @@ pub struct Summary {
 
 /// The values of `column` in a parsed table; a name without a part suffix, such as
 /// `walls_fx`, is the sum of its `_pressure` and `_viscous` columns.
-fn column_values(
+pub(crate) fn column_values(
     header: &[String],
     rows: &[Vec<f64>],
     column: &str,
@@ -51,6 +51,54 @@ fn column_values(
         .collect())
 }
 
+/// A series low-pass filtered on a uniform grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Filtered {
+    pub t: Vec<f64>,
+    pub values: Vec<f64>,
+    /// The filter's sample rate and per-pass design cutoff, Hz.
+    pub sample_rate: f64,
+    pub design_cutoff: f64,
+}
+
+/// Summarise one history (t, f) on the solver's steps: resampled to the median Δt and
+/// filtered with a Butterworth of `order` and `cutoff` forward and backward; also returns the
+/// filtered series.
+pub fn summarise_series(
+    t: &[f64],
+    f: &[f64],
+    cutoff: Cutoff,
+    order: usize,
+) -> Result<(Summary, Filtered), PostError> {
+    let raw = extremes(t, f)?;
+    let uniform = resample(t, f, None)?;
+    let filter = Butterworth::new(order, cutoff, uniform.rate())?;
+    let grid = uniform.times();
+    let values = filtfilt(&filter, &uniform.values);
+    let filtered = extremes(&grid, &values)?;
+    let summary = Summary {
+        raw_peak: raw.abs.value,
+        raw_peak_time: raw.abs.time,
+        filtered_peak: filtered.abs.value,
+        filtered_peak_time: filtered.abs.time,
+        impulse: trapezoid(t, f)?,
+        impulse_resampled: trapezoid(&grid, &uniform.values)?,
+        raw_extremes: raw,
+        filtered_extremes: filtered,
+        sample_rate: filter.fs,
+        design_cutoff: filter.design_hz,
+    };
+    Ok((
+        summary,
+        Filtered {
+            t: grid,
+            values,
+            sample_rate: filter.fs,
+            design_cutoff: filter.design_hz,
+        },
+    ))
+}
+
 /// Summarise `column` of forces.csv text, filtered with a Butterworth of `order` and `cutoff`.
 pub fn summarise(
     csv: &str,
@@ -61,23 +109,7 @@ pub fn summarise(
     let (header, rows) = parse_csv(csv).map_err(PostError::Table)?;
     let t = column_values(&header, &rows, "t")?;
     let f = column_values(&header, &rows, column)?;
-    let raw = extremes(&t, &f)?;
-    let uniform = resample(&t, &f, None)?;
-    let filter = Butterworth::new(order, cutoff, uniform.rate())?;
-    let grid = uniform.times();
-    let filtered = extremes(&grid, &filtfilt(&filter, &uniform.values))?;
-    Ok(Summary {
-        raw_peak: raw.abs.value,
-        raw_peak_time: raw.abs.time,
-        filtered_peak: filtered.abs.value,
-        filtered_peak_time: filtered.abs.time,
-        impulse: trapezoid(&t, &f)?,
-        impulse_resampled: trapezoid(&grid, &uniform.values)?,
-        raw_extremes: raw,
-        filtered_extremes: filtered,
-        sample_rate: filter.fs,
-        design_cutoff: filter.design_hz,
-    })
+    Ok(summarise_series(&t, &f, cutoff, order)?.0)
 }
 
 #[cfg(test)]

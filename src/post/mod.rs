@@ -11,17 +11,20 @@ pub mod froude;
 pub mod peaks;
 pub mod resample;
 pub mod section;
+pub mod table;
 pub mod verdict;
 
 pub use butterworth::{Butterworth, Cutoff};
 pub use error::PostError;
 pub use filtfilt::filtfilt;
-pub use forces::{summarise, Summary};
+pub use forces::{summarise, summarise_series, Filtered, Summary};
 pub use froude::froude_cutoff;
 pub use peaks::{extremes, first_exceeding, trapezoid, Extremes, Peak};
 pub use resample::{resample, Uniform};
 pub use section::Section;
+pub use table::{force_table, BodyForces, ForceTable};
 pub use verdict::{verdict, Loads, Mode, ModeVerdict, Supports};
 
-#[cfg(test)]
-mod test_signal;
+/// Test signals (sines, a seeded noise) for the library's and the integration tests.
+#[doc(hidden)]
+pub mod test_signal;

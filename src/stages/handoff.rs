@@ -14,6 +14,11 @@ pub const PARTICLES: &str = "particles.bin";
 
 /// The voxelize stage's input hash: the resolved case and the code version.
 pub fn voxelize_hash(case: &Case) -> u64 {
+    // The post settings change nothing the simulation makes.
+    let case = Case {
+        post: None,
+        ..case.clone()
+    };
     super::fnv1a(format!("{case:?}{}", env!("CARGO_PKG_VERSION")).as_bytes())
 }
 

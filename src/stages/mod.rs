@@ -5,6 +5,10 @@
 
 pub mod handoff;
 pub(crate) mod outputs;
+pub mod post;
+pub mod post_rows;
+pub mod report;
+pub mod report_sections;
 pub(crate) mod restart;
 pub mod simulate;
 pub mod voxelize;

@@ -59,3 +59,5 @@ pub fn solver_without_wall_times(path: &Path) -> String {
         .collect::<Vec<_>>()
         .join("\n")
 }
+
+pub mod synthetic;

@@ -1,0 +1,19 @@
+version: 1
+case: bad
+dimension: 2
+fluid:
+  regions:
+    - min: [0.0, 0.0]
+      max: [1.0, 1.0]
+walls:
+  - tank: { min: [0, 0], max: [2, 2] }
+resolution:
+  d0: 0.02
+simulate:
+  end_time: 1.0
+output:
+  gauges:
+    - { name: h, kind: level, at: [0.5, 0] }
+post:
+  cutoff_hz: 15
+  design: { width: 0.2, depth: 0.05, velocity_gauge: h }
