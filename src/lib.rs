@@ -20,6 +20,7 @@ pub mod neighbors;
 pub mod particles;
 pub mod post;
 pub mod reduce;
+pub mod rigid;
 pub mod scenario;
 pub mod simulation;
 pub mod stages;

@@ -164,6 +164,45 @@ impl<'a> Reader<'a> {
     }
 }
 
+/// Checks shared by the codecs' tests.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::{Reader, Writer};
+    use std::fmt::Debug;
+
+    /// Encodes `value`, decodes it (every byte read) and checks that the decoded value prints
+    /// the same and encodes to the same bytes; returns the bytes and the decoded value.
+    pub fn round_trip<T: Debug>(
+        value: &T,
+        encode: impl Fn(&mut Writer, &T),
+        decode: impl Fn(&mut Reader) -> Result<T, String>,
+    ) -> (Vec<u8>, T) {
+        let mut w = Writer::default();
+        encode(&mut w, value);
+        let mut r = Reader::new(&w.bytes);
+        let back = decode(&mut r).unwrap();
+        r.finish("round trip").unwrap();
+        assert_eq!(format!("{value:?}"), format!("{back:?}"));
+        let mut again = Writer::default();
+        encode(&mut again, &back);
+        assert_eq!(w.bytes, again.bytes);
+        (w.bytes, back)
+    }
+
+    /// Every proper prefix of `bytes` fails to decode.
+    pub fn every_truncation_fails<T>(
+        bytes: &[u8],
+        decode: impl Fn(&mut Reader) -> Result<T, String>,
+    ) {
+        for cut in 0..bytes.len() {
+            assert!(
+                decode(&mut Reader::new(&bytes[..cut])).is_err(),
+                "cut at {cut}"
+            );
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

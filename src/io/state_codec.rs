@@ -10,18 +10,25 @@ use crate::Vector;
 
 type Read<T> = Result<T, String>;
 
+/// One vector, component by component (also used by `rigid::codec`).
+pub(crate) fn vector<const D: usize>(w: &mut Writer, x: &Vector<D>) {
+    x.iter().for_each(|c| w.f64(*c));
+}
+
+pub(crate) fn read_vector<const D: usize>(r: &mut Reader, what: &str) -> Read<Vector<D>> {
+    let mut x = Vector::<D>::zeros();
+    for c in x.iter_mut() {
+        *c = r.f64(what)?;
+    }
+    Ok(x)
+}
+
 fn vectors<const D: usize>(w: &mut Writer, v: &[Vector<D>]) {
-    w.seq(v, |w, x| x.iter().for_each(|c| w.f64(*c)));
+    w.seq(v, vector);
 }
 
 fn read_vectors<const D: usize>(r: &mut Reader, what: &str) -> Read<Vec<Vector<D>>> {
-    r.seq(8 * D, what, |r| {
-        let mut x = Vector::<D>::zeros();
-        for c in x.iter_mut() {
-            *c = r.f64(what)?;
-        }
-        Ok(x)
-    })
+    r.seq(8 * D, what, |r| read_vector(r, what))
 }
 
 fn reals(w: &mut Writer, v: &[f64]) {
@@ -228,6 +235,7 @@ pub fn decode_pvd(r: &mut Reader) -> Read<PvdCollection> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::io::binary::testing::{every_truncation_fails, round_trip};
 
     fn sample() -> State<2> {
         let mut fluid = FluidSet::<2>::default();
@@ -260,16 +268,7 @@ mod tests {
 
     #[test]
     fn state_round_trip_is_bitwise() {
-        let s = sample();
-        let mut w = Writer::default();
-        encode_state(&mut w, &s);
-        let mut r = Reader::new(&w.bytes);
-        let back = decode_state::<2>(&mut r).unwrap();
-        r.finish("state").unwrap();
-        assert_eq!(format!("{s:?}"), format!("{back:?}"));
-        let mut again = Writer::default();
-        encode_state(&mut again, &back);
-        assert_eq!(w.bytes, again.bytes);
+        round_trip(&sample(), encode_state, decode_state::<2>);
     }
 
     /// The layout is pinned to the format version: a change of the encoding (a field added to a
@@ -295,9 +294,7 @@ mod tests {
     fn every_truncation_is_an_error() {
         let mut w = Writer::default();
         encode_state(&mut w, &sample());
-        for cut in 0..w.bytes.len() {
-            assert!(decode_state::<2>(&mut Reader::new(&w.bytes[..cut])).is_err());
-        }
+        every_truncation_fails(&w.bytes, decode_state::<2>);
     }
 
     #[test]

@@ -1,0 +1,361 @@
+//! Support reactions as a velocity-level complementarity problem, solved by projected
+//! Gauss–Seidel over constraint rows ("sequential impulses": E. Catto, "Iterative dynamics
+//! with temporal coherence", GDC 2005; the time-stepping of D. Stewart and J. Trinkle,
+//! Int. J. Numer. Meth. Eng. 39 (1996) 2673, with M. Anitescu and F. Potra's Coulomb friction).
+//!
+//! After the kick, impulses λ are found such that, at the end of the step,
+//! - a contact's normal velocity reaches its target (0 at contact) with λ_n ≥ 0, or is faster
+//!   with λ_n = 0 (compression only; restitution 0: bearings and the ground absorb the impact);
+//! - its tangential velocity is zero with |λ_t| ≤ μ λ_n (stick), or |λ_t| = μ λ_n opposing it
+//!   (slip): the Coulomb law exactly, with no regularisation, so the stick–slip threshold is
+//!   where the statics puts it;
+//! - an anchor's point velocity is zero (plus the drift correction below), any λ.
+//!
+//! Two rules pick one solution where the statics leave the split between supports open:
+//! - **contacts first**: the anchors' impulses are found in an outer loop, each of its updates
+//!   followed by the contacts' Gauss–Seidel to convergence, and they start from zero every
+//!   step. An anchor then carries only what the bearings cannot: no compression (the bearing
+//!   takes it), shear only beyond μN (a bolt in an oversized hole engages when the bearing
+//!   slips): the resistance F ≤ μN + Σ C of the design codes. An outer update uses the free
+//!   body's response, which overestimates the response of the supported body, so the outer
+//!   loop is under-relaxed and converges;
+//! - **anchors share as equal springs**: all anchor rows are one block, updated with the
+//!   pseudo-inverse of their J M⁻¹ Jᵀ. Each update lies in the range of J, so the accumulated
+//!   impulses are the minimum-norm split — the one equally stiff elastic anchors give — where
+//!   plain Gauss–Seidel would load the first anchor it visits with everything.
+//!
+use super::body::RigidBody;
+use super::frame::{lift, project};
+use super::supports::{Support, SupportKind};
+use crate::Vector;
+use nalgebra::{DMatrix, DVector, Vector3};
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverSettings {
+    /// Sweeps at most per solve.
+    pub max_iterations: u32,
+    /// Converged when no row's velocity changes by more than this in a sweep (m/s).
+    pub tolerance: f64,
+    /// Fraction of a penetration or anchor drift removed per step.
+    pub baumgarte: f64,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        SolverSettings {
+            max_iterations: 1000,
+            tolerance: 1e-12,
+            baumgarte: 0.2,
+        }
+    }
+}
+
+/// How a solve went.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolveReport {
+    pub iterations: u32,
+    /// The largest row velocity change of the last sweep (m/s).
+    pub residual: f64,
+}
+
+/// One scalar constraint of support `support`: impulse λ along the unit `dir` at the world
+/// offset `r`.
+struct Row<const D: usize> {
+    support: usize,
+    dir: Vector<D>,
+    r: Vector<D>,
+    /// The effective mass 1 / (J M⁻¹ Jᵀ).
+    mass: f64,
+    target: f64,
+    lambda: f64,
+}
+
+impl<const D: usize> Row<D> {
+    fn new(body: &RigidBody<D>, support: usize, r: Vector<D>, dir: Vector<D>) -> Self {
+        Row {
+            support,
+            mass: 1.0 / body.coupling((&r, &dir), (&r, &dir)),
+            dir,
+            r,
+            target: 0.0,
+            lambda: 0.0,
+        }
+    }
+
+    /// How far the row's velocity is from its target.
+    fn error(&self, body: &RigidBody<D>) -> f64 {
+        self.target - body.velocity_at(&self.r).dot(&self.dir)
+    }
+
+    /// The accumulated impulse that would bring this row's velocity to its target.
+    fn wanted(&self, body: &RigidBody<D>) -> f64 {
+        self.lambda + self.error(body) * self.mass
+    }
+
+    /// Sets the accumulated impulse to `lambda`; returns the velocity change it made.
+    fn set(&mut self, body: &mut RigidBody<D>, lambda: f64) -> f64 {
+        let d = lambda - self.lambda;
+        body.apply_impulse(&self.r, &(self.dir * d));
+        self.lambda = lambda;
+        (d / self.mass).abs()
+    }
+
+    fn impulse(&self) -> Vector<D> {
+        self.dir * self.lambda
+    }
+}
+
+enum Block<const D: usize> {
+    Contact {
+        normal: Row<D>,
+        tangents: Vec<Row<D>>,
+        mu: f64,
+    },
+    /// Every anchor row, with (J M⁻¹ Jᵀ) and its pseudo-inverse.
+    Anchors {
+        rows: Vec<Row<D>>,
+        coupling: DMatrix<f64>,
+        inverse: DMatrix<f64>,
+    },
+}
+
+impl<const D: usize> Block<D> {
+    fn rows(&self) -> impl Iterator<Item = &Row<D>> {
+        let (first, rest) = match self {
+            Block::Contact {
+                normal, tangents, ..
+            } => (Some(normal), tangents.as_slice()),
+            Block::Anchors { rows, .. } => (None, rows.as_slice()),
+        };
+        first.into_iter().chain(rest)
+    }
+
+    /// One Gauss–Seidel update of the block; returns the largest velocity change.
+    fn sweep(&mut self, body: &mut RigidBody<D>) -> f64 {
+        match self {
+            Block::Contact {
+                normal,
+                tangents,
+                mu,
+            } => {
+                let wanted = normal.wanted(body).max(0.0);
+                let mut change = normal.set(body, wanted);
+                let wanted: Vec<f64> = tangents.iter().map(|t| t.wanted(body)).collect();
+                let scale = cone_scale(&wanted, *mu * normal.lambda);
+                for (t, w) in tangents.iter_mut().zip(wanted) {
+                    change = change.max(t.set(body, w * scale));
+                }
+                change
+            }
+            Block::Anchors {
+                rows,
+                coupling,
+                inverse,
+            } => {
+                let error = DVector::from_iterator(rows.len(), rows.iter().map(|r| r.error(body)));
+                let step = &*inverse * error;
+                for (row, d) in rows.iter_mut().zip(step.iter()) {
+                    row.set(body, row.lambda + d);
+                }
+                (&*coupling * step).amax()
+            }
+        }
+    }
+}
+
+/// The factor that projects a tangential impulse onto the friction disk of radius `limit`.
+fn cone_scale(tangential: &[f64], limit: f64) -> f64 {
+    let norm = tangential.iter().map(|t| t * t).sum::<f64>().sqrt();
+    if norm > limit {
+        limit / norm
+    } else {
+        1.0
+    }
+}
+
+/// D − 1 unit vectors orthogonal to the unit `n` and to each other.
+fn tangents<const D: usize>(n: &Vector<D>) -> Vec<Vector<D>> {
+    let n3 = lift(n);
+    match D {
+        2 => vec![project(&n3.cross(&Vector3::y()))],
+        _ => {
+            let a = if n3.x.abs() < 0.6 {
+                Vector3::x()
+            } else {
+                Vector3::y()
+            };
+            let t1 = n3.cross(&a).normalize();
+            vec![project(&t1), project(&n3.cross(&t1))]
+        }
+    }
+}
+
+fn unit<const D: usize>(k: usize) -> Vector<D> {
+    let mut e = Vector::zeros();
+    e[k] = 1.0;
+    e
+}
+
+/// The rows of contact `k`, warm-started from its last force over `dt`; None when it is not a
+/// contact or its point has left its seat.
+fn contact<const D: usize>(
+    body: &RigidBody<D>,
+    (k, support): (usize, &Support<D>),
+    settings: &SolverSettings,
+    dt: f64,
+) -> Option<Block<D>> {
+    let SupportKind::Contact {
+        point,
+        plane,
+        mu,
+        seat,
+    } = &support.kind
+    else {
+        return None;
+    };
+    let r = body.offset(point);
+    let x = body.position + r;
+    if seat.is_some_and(|seat| !seat.holds(plane, &x)) {
+        return None;
+    }
+    let gap = plane.gap(&x);
+    let removed = if gap > 0.0 {
+        gap
+    } else {
+        settings.baumgarte * gap
+    };
+    let last = support.force * dt;
+    let mut normal = Row::new(body, k, r, plane.normal);
+    normal.target = -removed / dt;
+    normal.lambda = last.dot(&plane.normal).max(0.0);
+    let mut tangents: Vec<Row<D>> = tangents(&plane.normal)
+        .into_iter()
+        .map(|t| Row::new(body, k, r, t))
+        .collect();
+    // One effective mass for all tangent rows: the projection onto the disk then keeps the
+    // friction impulse opposite to the slip at the fixed point (λ ∝ −m v). With each row's own
+    // mass it would lean towards the stiffer direction (λ ∝ −diag(m) v) and a sliding box
+    // would veer off its push. The smallest mass under-relaxes the stiffer row: safe.
+    let common = tangents
+        .iter()
+        .map(|t| t.mass)
+        .fold(f64::INFINITY, f64::min);
+    let start: Vec<f64> = tangents
+        .iter_mut()
+        .map(|t| {
+            t.mass = common;
+            last.dot(&t.dir)
+        })
+        .collect();
+    let scale = cone_scale(&start, mu * normal.lambda);
+    for (t, l) in tangents.iter_mut().zip(start) {
+        t.lambda = l * scale;
+    }
+    Some(Block::Contact {
+        normal,
+        tangents,
+        mu: *mu,
+    })
+}
+
+/// The rows of every intact anchor in one block, from zero impulse; None without anchors.
+fn anchors<const D: usize>(
+    body: &RigidBody<D>,
+    supports: &[(usize, &Support<D>)],
+    settings: &SolverSettings,
+    dt: f64,
+) -> Option<Block<D>> {
+    let mut rows = Vec::new();
+    for &(k, s) in supports {
+        if let SupportKind::Anchor { point, at, .. } = &s.kind {
+            let r = body.offset(point);
+            let drift = body.position + r - at;
+            for axis in 0..D {
+                let mut row = Row::new(body, k, r, unit(axis));
+                row.target = -settings.baumgarte * drift[axis] / dt;
+                rows.push(row);
+            }
+        }
+    }
+    if rows.is_empty() {
+        return None;
+    }
+    let n = rows.len();
+    let coupling = DMatrix::from_fn(n, n, |i, j| {
+        body.coupling((&rows[i].r, &rows[i].dir), (&rows[j].r, &rows[j].dir))
+    });
+    // Singular values below 10⁻¹² of the largest are redundancies (two anchors holding the same
+    // motion), not stiffness: their directions get no impulse.
+    let inverse = coupling
+        .clone()
+        .pseudo_inverse(1e-12 * coupling.amax())
+        .expect("the tolerance is non-negative");
+    Some(Block::Anchors {
+        rows,
+        coupling,
+        inverse,
+    })
+}
+
+/// Gauss–Seidel sweeps over `blocks` until no row changes by more than the tolerance.
+fn converge<const D: usize>(
+    body: &mut RigidBody<D>,
+    blocks: &mut [Block<D>],
+    settings: &SolverSettings,
+    report: &mut SolveReport,
+) {
+    for _ in 0..settings.max_iterations {
+        report.iterations += 1;
+        report.residual = blocks
+            .iter_mut()
+            .fold(0.0, |change, b| change.max(b.sweep(body)));
+        if report.residual <= settings.tolerance {
+            break;
+        }
+    }
+}
+
+/// Solves the reactions of the intact supports for the body's current (kicked) velocities,
+/// applies them to the body and stores each support's mean force over `dt`.
+pub fn solve<const D: usize>(
+    body: &mut RigidBody<D>,
+    supports: &mut [Support<D>],
+    settings: &SolverSettings,
+    dt: f64,
+) -> SolveReport {
+    let intact: Vec<(usize, &Support<D>)> = supports
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| !s.broken)
+        .collect();
+    let mut contacts: Vec<Block<D>> = intact
+        .iter()
+        .filter_map(|&s| contact(body, s, settings, dt))
+        .collect();
+    let mut anchors = anchors(body, &intact, settings, dt);
+    for row in contacts.iter().flat_map(Block::rows) {
+        body.apply_impulse(&row.r, &row.impulse());
+    }
+    let mut report = SolveReport {
+        iterations: 0,
+        residual: 0.0,
+    };
+    converge(body, &mut contacts, settings, &mut report);
+    if let Some(anchors) = &mut anchors {
+        for _ in 0..settings.max_iterations {
+            let change = anchors.sweep(body);
+            report.residual = report.residual.max(change);
+            if change <= settings.tolerance {
+                break;
+            }
+            converge(body, &mut contacts, settings, &mut report);
+        }
+    }
+    for s in supports.iter_mut() {
+        s.force = Vector::zeros();
+    }
+    for row in contacts.iter().chain(&anchors).flat_map(Block::rows) {
+        supports[row.support].force += row.impulse() / dt;
+    }
+    report
+}

@@ -1,0 +1,85 @@
+//! A rigid body with its supports: the unit the fluid coupling advances once per fluid step.
+//!
+//! One step: kick the body with the external wrench and its weight, solve the support
+//! reactions at the velocity level ([`super::solver`]), break anchors loaded beyond their
+//! capacity, then drift. An anchor that breaks is removed and the step's reactions are solved
+//! again from the kicked velocities, so the load it dropped passes to the other supports (or
+//! to the body's motion) in the same step; with several overloaded anchors the most overloaded
+//! breaks first and the rest are checked against the redistributed load.
+
+use super::body::{RigidBody, Wrench};
+use super::solver::{solve, SolveReport, SolverSettings};
+use super::supports::{Support, SupportKind};
+use crate::Vector;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigidSystem<const D: usize> {
+    pub body: RigidBody<D>,
+    pub supports: Vec<Support<D>>,
+    pub settings: SolverSettings,
+}
+
+/// What a step did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepReport {
+    /// The last solve of the step.
+    pub solve: SolveReport,
+    /// Indices of the supports that broke in this step, in the order they broke.
+    pub broke: Vec<usize>,
+}
+
+impl<const D: usize> RigidSystem<D> {
+    pub fn new(body: RigidBody<D>, supports: Vec<Support<D>>) -> Self {
+        RigidSystem {
+            body,
+            supports,
+            settings: SolverSettings::default(),
+        }
+    }
+
+    /// Advances by `dt` under `external` (e.g. the fluid's wrench, constant over the step) and
+    /// the weight m g.
+    pub fn step(&mut self, external: &Wrench<D>, gravity: &Vector<D>, dt: f64) -> StepReport {
+        let mut wrench = *external;
+        wrench.force += gravity * self.body.mass;
+        self.body.kick(&wrench, dt);
+        let kicked = self.body.clone();
+        let mut broke = Vec::new();
+        let solve = loop {
+            let report = solve(&mut self.body, &mut self.supports, &self.settings, dt);
+            match self.most_overloaded_anchor() {
+                Some(k) => {
+                    self.supports[k].broken = true;
+                    self.supports[k].force = Vector::zeros();
+                    broke.push(k);
+                    self.body = kicked.clone();
+                }
+                None => break report,
+            }
+        };
+        self.body.drift(dt);
+        StepReport { solve, broke }
+    }
+
+    fn most_overloaded_anchor(&self) -> Option<usize> {
+        let overload = |s: &Support<D>| match s.kind {
+            SupportKind::Anchor { capacity, .. } if !s.broken => s.force.norm() / capacity,
+            _ => 0.0,
+        };
+        let (k, worst) =
+            self.supports
+                .iter()
+                .map(overload)
+                .enumerate()
+                .fold(
+                    (0, 0.0),
+                    |best, (k, o)| if o > best.1 { (k, o) } else { best },
+                );
+        (worst > 1.0).then_some(k)
+    }
+
+    /// Kinetic plus potential energy, −m g·X (J; J/m in 2D).
+    pub fn energy(&self, gravity: &Vector<D>) -> f64 {
+        self.body.kinetic_energy() - self.body.mass * gravity.dot(&self.body.position)
+    }
+}
