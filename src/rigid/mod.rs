@@ -4,6 +4,7 @@
 //!
 //! - [`body`]: the body, its pose and momenta, the symplectic Euler step, body-frame offsets
 //!   to world points and point velocities (for wall particles and virtual markers);
+//! - [`placement`]: the pose frozen for a step, to place many offsets at once;
 //! - [`rotation`]: the torque-free rotation (Dullweber–Leimkuhler–McLachlan splitting);
 //! - [`inertia`]: principal moments and axes;
 //! - [`frame`]: 2D bodies in the x–z plane turning about y, as 3D angular vectors;
@@ -20,6 +21,7 @@ pub mod body;
 pub mod codec;
 pub mod frame;
 pub mod inertia;
+pub mod placement;
 pub mod rotation;
 pub mod solver;
 pub mod supports;
@@ -31,6 +33,7 @@ mod tests;
 pub use body::{RigidBody, Wrench};
 pub use codec::{decode_rigid, encode_rigid};
 pub use inertia::Inertia;
+pub use placement::Placement;
 pub use solver::{SolveReport, SolverSettings};
 pub use supports::{Plane, Seat, Support, SupportKind};
 pub use system::{RigidSystem, StepReport};

@@ -148,3 +148,72 @@ fn torque_free_rotation_conserves_momentum_and_energy_3d() {
     assert!((after.orientation.quaternion().norm() - 1.0).abs() < 1e-15);
     println!("asymmetric tumbling, 2·10⁴ steps: max |ΔE/E| = {energy:.2e}");
 }
+
+/// Euler's equations with their gyroscopic term: a torque-free symmetric top (I₁ = I₂ ≠ I₃)
+/// spinning at ω₃ with a transverse ω⊥ has its body-frame ω⊥ turning about the symmetry axis
+/// at Ω = (I₃ − I₁) ω₃ / I₁ (e.g. Goldstein, *Classical Mechanics*, §5.6). Measured over 3 s
+/// from the body-frame angular velocity: the splitting is second order, so the phase error
+/// after Ωt ≈ 9 rad is O((ω₃Δt)²) relative: 10⁻⁴ is the bound.
+#[test]
+fn symmetric_top_precesses_at_the_euler_rate() {
+    let (i1, i3) = (2.0, 3.0);
+    let mut body = RigidBody::<3>::new(
+        1.0,
+        crate::rigid::Inertia::principal(Vector3::new(i1, i1, i3), UnitQuaternion::identity()),
+        Vector::<3>::zeros(),
+    );
+    let (w3, wp) = (9.0, 0.5);
+    body.set_angular_velocity(&Vector3::new(wp, 0.0, w3));
+    let rate = (i3 - i1) * w3 / i1;
+    let steps = 3000;
+    let mut phase = 0.0;
+    let mut last = 0.0;
+    let mut drift: f64 = 0.0;
+    for _ in 0..steps {
+        body.step(&Wrench::zero(), DT);
+        let w_b = body
+            .orientation
+            .inverse_transform_vector(&body.angular_velocity());
+        let now = w_b.y.atan2(w_b.x);
+        let mut d = now - last;
+        if d < -std::f64::consts::PI {
+            d += 2.0 * std::f64::consts::PI;
+        }
+        phase += d;
+        last = now;
+        drift = drift.max((w_b.z - w3).abs() / w3);
+    }
+    // ω₃ is constant in the exact flow; the split flows exchange it with ω⊥ within a step,
+    // by O((|ω|Δt)²) = 10⁻⁴: bounded, not accumulating.
+    assert!(drift < 1e-4, "ω₃ drifted by {drift}");
+    let measured = phase / (steps as f64 * DT);
+    assert!(
+        (measured / rate - 1.0).abs() < 1e-4,
+        "precession {measured} rad/s vs {rate}"
+    );
+    println!(
+        "symmetric top: precession {measured:.6} rad/s, Euler {rate:.6}, ω₃ within {drift:.1e}"
+    );
+}
+
+/// A 2D body stays in its plane exactly: after a tumbling drop-like history of torques its
+/// quaternion has no x or z part at all.
+#[test]
+fn planar_rotation_stays_about_y_exactly() {
+    let mut body = section(2.0, 0.5, Vector::<2>::zeros());
+    for k in 0..2000 {
+        let tau = 3.0e3 * ((k as f64) * 0.01).sin();
+        body.step(
+            &Wrench::at(
+                &body.offset(&Vector::<2>::new(1.0, 0.2)),
+                Vector::<2>::new(0.0, tau),
+            ),
+            DT,
+        );
+    }
+    let q = body.orientation.quaternion();
+    assert!(
+        q.i == 0.0 && q.k == 0.0 && body.angle().abs() > 0.1,
+        "{q:?}"
+    );
+}
