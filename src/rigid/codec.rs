@@ -163,6 +163,7 @@ pub fn encode_rigid<const D: usize>(w: &mut Writer, s: &RigidSystem<D>) {
                 max_iterations,
                 tolerance,
                 baumgarte,
+                slop,
             },
     } = s;
     encode_body(w, body);
@@ -170,6 +171,7 @@ pub fn encode_rigid<const D: usize>(w: &mut Writer, s: &RigidSystem<D>) {
     w.u32(*max_iterations);
     w.f64(*tolerance);
     w.f64(*baumgarte);
+    w.f64(*slop);
 }
 
 pub fn decode_rigid<const D: usize>(r: &mut Reader) -> Read<RigidSystem<D>> {
@@ -181,6 +183,7 @@ pub fn decode_rigid<const D: usize>(r: &mut Reader) -> Read<RigidSystem<D>> {
             max_iterations: r.u32("solver iterations")?,
             tolerance: r.f64("solver tolerance")?,
             baumgarte: r.f64("Baumgarte factor")?,
+            slop: r.f64("contact slop")?,
         },
     })
 }

@@ -1,7 +1,8 @@
 //! Support reactions as a velocity-level complementarity problem, solved by projected
 //! Gauss–Seidel over constraint rows ("sequential impulses": E. Catto, "Iterative dynamics
 //! with temporal coherence", GDC 2005; the time-stepping of D. Stewart and J. Trinkle,
-//! Int. J. Numer. Meth. Eng. 39 (1996) 2673, with M. Anitescu and F. Potra's Coulomb friction).
+//! Int. J. Numer. Meth. Eng. 39 (1996) 2673; M. Anitescu and F. Potra, Nonlinear Dynamics 14
+//! (1997) 231, for the friction cone at the velocity level).
 //!
 //! After the kick, impulses λ are found such that, at the end of the step,
 //! - a contact's normal velocity reaches its target (0 at contact) with λ_n ≥ 0, or is faster
@@ -18,12 +19,12 @@
 //!   takes it), shear only beyond μN (a bolt in an oversized hole engages when the bearing
 //!   slips): the resistance F ≤ μN + Σ C of the design codes. An outer update uses the free
 //!   body's response, which overestimates the response of the supported body, so the outer
-//!   loop is under-relaxed and converges;
+//!   loop is under-relaxed (it converged in every test, in under 30 updates);
 //! - **anchors share as equal springs**: all anchor rows are one block, updated with the
 //!   pseudo-inverse of their J M⁻¹ Jᵀ. Each update lies in the range of J, so the accumulated
 //!   impulses are the minimum-norm split — the one equally stiff elastic anchors give — where
 //!   plain Gauss–Seidel would load the first anchor it visits with everything.
-//!
+
 use super::body::RigidBody;
 use super::frame::{lift, project};
 use super::supports::{Support, SupportKind};
@@ -32,12 +33,14 @@ use nalgebra::{DMatrix, DVector, Vector3};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverSettings {
-    /// Sweeps at most per solve.
+    /// Sweeps at most per solve (contact sweeps and anchor updates together).
     pub max_iterations: u32,
     /// Converged when no row's velocity changes by more than this in a sweep (m/s).
     pub tolerance: f64,
     /// Fraction of a penetration or anchor drift removed per step.
     pub baumgarte: f64,
+    /// Gaps, penetrations and drifts below this are taken as exact contact (m).
+    pub slop: f64,
 }
 
 impl Default for SolverSettings {
@@ -46,7 +49,18 @@ impl Default for SolverSettings {
             max_iterations: 1000,
             tolerance: 1e-12,
             baumgarte: 0.2,
+            slop: 1e-9,
         }
+    }
+}
+
+impl SolverSettings {
+    /// The part of a gap or drift `e` a row removes in one step: `fraction` of it beyond the
+    /// slop, none within. Without the dead band, round-off gaps (10⁻¹⁴ m) become velocity
+    /// targets (10⁻¹¹ m/s) that contradict the zero target of a friction row holding the same
+    /// motion, and Gauss–Seidel trades load between the two instead of converging.
+    fn correction(&self, e: f64, fraction: f64) -> f64 {
+        fraction * (e - e.clamp(-self.slop, self.slop))
     }
 }
 
@@ -56,6 +70,8 @@ pub struct SolveReport {
     pub iterations: u32,
     /// The largest row velocity change of the last sweep (m/s).
     pub residual: f64,
+    /// Whether the residual reached the tolerance within the sweeps allowed.
+    pub converged: bool,
 }
 
 /// One scalar constraint of support `support`: impulse λ along the unit `dir` at the world
@@ -130,22 +146,13 @@ impl<const D: usize> Block<D> {
         first.into_iter().chain(rest)
     }
 
-    /// One Gauss–Seidel update of the block; returns the largest velocity change.
-    fn sweep(&mut self, body: &mut RigidBody<D>) -> f64 {
+    /// The Gauss–Seidel update of a contact's normal row, or of all anchor rows; returns the
+    /// largest velocity change.
+    fn sweep_normal(&mut self, body: &mut RigidBody<D>) -> f64 {
         match self {
-            Block::Contact {
-                normal,
-                tangents,
-                mu,
-            } => {
+            Block::Contact { normal, .. } => {
                 let wanted = normal.wanted(body).max(0.0);
-                let mut change = normal.set(body, wanted);
-                let wanted: Vec<f64> = tangents.iter().map(|t| t.wanted(body)).collect();
-                let scale = cone_scale(&wanted, *mu * normal.lambda);
-                for (t, w) in tangents.iter_mut().zip(wanted) {
-                    change = change.max(t.set(body, w * scale));
-                }
-                change
+                normal.set(body, wanted)
             }
             Block::Anchors {
                 rows,
@@ -160,6 +167,24 @@ impl<const D: usize> Block<D> {
                 (&*coupling * step).amax()
             }
         }
+    }
+
+    /// The update of a contact's friction rows, projected onto its disk.
+    fn sweep_friction(&mut self, body: &mut RigidBody<D>) -> f64 {
+        let Block::Contact {
+            normal,
+            tangents,
+            mu,
+        } = self
+        else {
+            return 0.0;
+        };
+        let wanted: Vec<f64> = tangents.iter().map(|t| t.wanted(body)).collect();
+        let scale = cone_scale(&wanted, *mu * normal.lambda);
+        tangents
+            .iter_mut()
+            .zip(wanted)
+            .fold(0.0, |change, (t, w)| change.max(t.set(body, w * scale)))
     }
 }
 
@@ -219,11 +244,7 @@ fn contact<const D: usize>(
         return None;
     }
     let gap = plane.gap(&x);
-    let removed = if gap > 0.0 {
-        gap
-    } else {
-        settings.baumgarte * gap
-    };
+    let removed = settings.correction(gap, if gap > 0.0 { 1.0 } else { settings.baumgarte });
     let last = support.force * dt;
     let mut normal = Row::new(body, k, r, plane.normal);
     normal.target = -removed / dt;
@@ -272,7 +293,7 @@ fn anchors<const D: usize>(
             let drift = body.position + r - at;
             for axis in 0..D {
                 let mut row = Row::new(body, k, r, unit(axis));
-                row.target = -settings.baumgarte * drift[axis] / dt;
+                row.target = -settings.correction(drift[axis], settings.baumgarte) / dt;
                 rows.push(row);
             }
         }
@@ -297,22 +318,24 @@ fn anchors<const D: usize>(
     })
 }
 
-/// Gauss–Seidel sweeps over `blocks` until no row changes by more than the tolerance.
+/// Gauss–Seidel sweeps over `blocks`, each over all normal rows and then all friction rows (so
+/// that a sweep's friction bounds are those of its normal impulses), until no row changes by more than the tolerance or the
+/// solve's sweeps are used up; returns the last sweep's largest change.
 fn converge<const D: usize>(
     body: &mut RigidBody<D>,
     blocks: &mut [Block<D>],
     settings: &SolverSettings,
     report: &mut SolveReport,
-) {
-    for _ in 0..settings.max_iterations {
+) -> f64 {
+    let mut residual = f64::INFINITY;
+    while report.iterations < settings.max_iterations && residual > settings.tolerance {
         report.iterations += 1;
-        report.residual = blocks
-            .iter_mut()
-            .fold(0.0, |change, b| change.max(b.sweep(body)));
-        if report.residual <= settings.tolerance {
-            break;
-        }
+        let normal = blocks.iter_mut().map(|b| b.sweep_normal(body));
+        let normal = normal.fold(0.0, f64::max);
+        let friction = blocks.iter_mut().map(|b| b.sweep_friction(body));
+        residual = friction.fold(normal, f64::max);
     }
+    residual
 }
 
 /// Solves the reactions of the intact supports for the body's current (kicked) velocities,
@@ -339,18 +362,22 @@ pub fn solve<const D: usize>(
     let mut report = SolveReport {
         iterations: 0,
         residual: 0.0,
+        converged: false,
     };
-    converge(body, &mut contacts, settings, &mut report);
+    let mut inner = converge(body, &mut contacts, settings, &mut report);
+    let mut outer: f64 = 0.0;
     if let Some(anchors) = &mut anchors {
-        for _ in 0..settings.max_iterations {
-            let change = anchors.sweep(body);
-            report.residual = report.residual.max(change);
-            if change <= settings.tolerance {
+        while report.iterations < settings.max_iterations {
+            report.iterations += 1;
+            outer = anchors.sweep_normal(body);
+            if outer <= settings.tolerance {
                 break;
             }
-            converge(body, &mut contacts, settings, &mut report);
+            inner = converge(body, &mut contacts, settings, &mut report);
         }
     }
+    report.residual = inner.max(outer);
+    report.converged = report.residual <= settings.tolerance;
     for s in supports.iter_mut() {
         s.force = Vector::zeros();
     }

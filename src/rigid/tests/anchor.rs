@@ -24,12 +24,13 @@ fn load(at: Vector<2>, force: Vector<2>, seconds: f64) -> (RigidSystem<2>, Optio
     let loads: Loads<2> = vec![(at, force)];
     let mut step = 0;
     let mut broke = None;
-    run(&mut s, &loads, seconds, |s| {
+    let solves = run(&mut s, &loads, seconds, |s| {
         step += 1;
         if s.supports[2].broken && broke.is_none() {
             broke = Some(step);
         }
     });
+    assert!(solves.residual <= s.settings.tolerance, "{solves:?}");
     (s, broke)
 }
 
@@ -137,7 +138,9 @@ fn friction_and_anchor_resist_together() {
     for (k, holds) in [(0.98, true), (1.02, false)] {
         let mut s = with_friction();
         let loads: Loads<2> = vec![(foot, Vector::<2>::new(k * resistance, 0.0))];
-        run(&mut s, &loads, 0.5, |_| {});
+        let solves = run(&mut s, &loads, 0.5, |_| {});
+        assert!(solves.residual <= s.settings.tolerance, "{solves:?}");
+        println!("{k} (μW + C): broken {}, {solves:?}", s.supports[2].broken);
         assert_eq!(s.supports[2].broken, !holds, "at {k} (μW + C)");
         if holds {
             let carried = -s.supports[2].force.x;

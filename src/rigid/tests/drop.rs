@@ -15,6 +15,8 @@ struct Drop<const D: usize> {
     energy_rise: f64,
     speed: f64,
     spin: f64,
+    /// The most sweeps a step's solve took.
+    sweeps: u32,
 }
 
 /// Drops `body` with contacts at `corners` on the ground z = 0 (μ = 0.5) for `seconds`.
@@ -40,9 +42,10 @@ fn drop<const D: usize>(body: RigidBody<D>, corners: &[Vector<D>], seconds: f64)
         energy_rise: f64::NEG_INFINITY,
         speed: 0.0,
         spin: 0.0,
+        sweeps: 0,
     };
     let mut omega_max: f64 = 0.0;
-    run(&mut s, &Loads::new(), seconds, |s| {
+    d.sweeps = run(&mut s, &Loads::new(), seconds, |s| {
         let lowest = corners
             .iter()
             .map(|c| s.body.world_point(c)[D - 1])
@@ -50,7 +53,8 @@ fn drop<const D: usize>(body: RigidBody<D>, corners: &[Vector<D>], seconds: f64)
         d.penetration = d.penetration.max(-lowest);
         d.energy_rise = d.energy_rise.max(s.energy(&gravity()) - e0);
         omega_max = omega_max.max(s.body.angular_velocity().norm());
-    });
+    })
+    .sweeps;
     d.bound = 2.0 * arm * omega_max * omega_max * DT * DT / (2.0 * s.settings.baumgarte);
     assert!(
         d.energy_rise < 1e-12 * e0.abs(),
@@ -105,11 +109,12 @@ fn section_dropped_on_the_ground_comes_to_rest() {
         rest.position.y
     );
     println!(
-        "2D drop: penetration {:.1e} m (bound {:.1e}), energy rise {:.1e} J/m, rests at {:.2}°",
+        "2D drop: penetration {:.1e} m (bound {:.1e}), energy rise {:.1e} J/m, rests at {:.2}°, ≤ {} sweeps a step",
         d.penetration,
         d.bound,
         d.energy_rise,
-        rest.angle().to_degrees()
+        rest.angle().to_degrees(),
+        d.sweeps
     );
 }
 

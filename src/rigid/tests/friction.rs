@@ -13,7 +13,8 @@ const MU: f64 = 0.6;
 fn slide_2d(f: f64, lift: f64, seconds: f64) -> f64 {
     let mut s = girder(MU);
     let loads: Loads<2> = vec![(Vector::<2>::zeros(), Vector::<2>::new(f, lift))];
-    run(&mut s, &loads, seconds, |_| {});
+    let solves = run(&mut s, &loads, seconds, |_| {});
+    assert!(solves.residual <= s.settings.tolerance, "{solves:?}");
     s.body.position.x
 }
 
@@ -87,7 +88,8 @@ fn friction_cone_is_isotropic_3d() {
         let along = Vector::<3>::new(1.0, 2.0, 0.0).normalize();
         let f = ratio * MU * (w - lift);
         let loads: Loads<3> = vec![(Vector::<3>::zeros(), along * f + Vector::<3>::z() * lift)];
-        run(&mut s, &loads, 1.0, |_| {});
+        let solves = run(&mut s, &loads, 1.0, |_| {});
+        assert!(solves.residual <= s.settings.tolerance, "{solves:?}");
         let moved = s.body.position - Vector::<3>::new(0.0, 0.0, HEIGHT / 2.0);
         (moved, along)
     };

@@ -67,17 +67,30 @@ pub fn wrench<const D: usize>(body: &RigidBody<D>, loads: &Loads<D>) -> Wrench<D
     w
 }
 
+/// How the solves of a run went: the most sweeps a step took and the largest residual.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Solves {
+    pub sweeps: u32,
+    pub residual: f64,
+}
+
 /// Steps `s` for `seconds` under `loads` and gravity; `watch` sees the system after each step.
+/// Tests whose bounds rest on converged solves (sticking, holding) check `residual`: they
+/// reach the solver's 10⁻¹² m/s.
 pub fn run<const D: usize>(
     s: &mut RigidSystem<D>,
     loads: &Loads<D>,
     seconds: f64,
     mut watch: impl FnMut(&RigidSystem<D>),
-) {
+) -> Solves {
     let steps = (seconds / DT).round() as usize;
+    let mut solves = Solves::default();
     for _ in 0..steps {
         let w = wrench(&s.body, loads);
-        s.step(&w, &gravity(), DT);
+        let report = s.step(&w, &gravity(), DT).solve;
+        solves.sweeps = solves.sweeps.max(report.iterations);
+        solves.residual = solves.residual.max(report.residual);
         watch(s);
     }
+    solves
 }

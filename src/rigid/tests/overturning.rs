@@ -26,9 +26,13 @@ fn tilt(f: f64, seconds: f64) -> f64 {
         Vector::<2>::new(f, 0.0),
     )];
     let mut worst: f64 = 0.0;
-    run(&mut s, &loads, seconds, |s| {
+    let solves = run(&mut s, &loads, seconds, |s| {
         worst = worst.max(s.body.angle().abs())
     });
+    if f < threshold() {
+        // Standing: a converged solve is what makes the 10⁻⁹ rad bound meaningful.
+        assert!(solves.residual <= s.settings.tolerance, "{solves:?}");
+    }
     worst
 }
 
