@@ -2,7 +2,8 @@
 //! the missing bearings and anchors as why its girder could not rotate.
 //!
 //! - Bearings, side stoppers and the ground are one kind: a body-frame point in one-sided
-//!   contact with a fixed plane, pushing only (compression), with Coulomb friction μ.
+//!   contact with a fixed plane, pushing only (compression), with Coulomb friction μ; the
+//!   plane may be bounded to a seat, off which a sliding girder falls.
 //! - Anchors hold a body point at a fixed world point in tension and shear while the force
 //!   they carry stays within their capacity, and break for good when it does not.
 //!

@@ -61,21 +61,18 @@ impl<const D: usize> RigidSystem<D> {
         StepReport { solve, broke }
     }
 
+    /// The intact anchor with the largest |F| / capacity above 1, if any.
     fn most_overloaded_anchor(&self) -> Option<usize> {
-        let overload = |s: &Support<D>| match s.kind {
-            SupportKind::Anchor { capacity, .. } if !s.broken => s.force.norm() / capacity,
-            _ => 0.0,
-        };
-        let (k, worst) =
-            self.supports
-                .iter()
-                .map(overload)
-                .enumerate()
-                .fold(
-                    (0, 0.0),
-                    |best, (k, o)| if o > best.1 { (k, o) } else { best },
-                );
-        (worst > 1.0).then_some(k)
+        let mut worst = (None, 1.0);
+        for (k, s) in self.supports.iter().enumerate() {
+            if let SupportKind::Anchor { capacity, .. } = s.kind {
+                let overload = s.force.norm() / capacity;
+                if !s.broken && overload > worst.1 {
+                    worst = (Some(k), overload);
+                }
+            }
+        }
+        worst.0
     }
 
     /// Kinetic plus potential energy, −m g·X (J; J/m in 2D).
