@@ -23,6 +23,7 @@ pub mod particles;
 pub mod post;
 pub mod reduce;
 pub mod report;
+pub mod rigid;
 pub mod scenario;
 pub mod simulation;
 pub mod stages;
