@@ -53,6 +53,10 @@ fn submerged_rotated_box_feels_its_buoyancy() {
     // The buoyancy acts through the centroid of the displaced water, the box's own centroid
     // (the moment's reference point): no moment, within 1 % of buoyancy × the box's width.
     for (name, m) in [("pair", f.pair.moment[1]), ("surface", f.surface_moment[1])] {
+        eprintln!(
+            "{name}: M_y / (buoyancy × 0.4 m) = {:.2e}",
+            m / (buoyancy * 0.4)
+        );
         assert!(m.abs() < 0.01 * buoyancy * 0.4, "{name}: moment {m}");
     }
 }

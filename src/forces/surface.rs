@@ -3,7 +3,8 @@
 //! extrapolation half-way to its marker, p_w + ρ₀ f_v·(x − x_w) at the face point x
 //! (= p_v − dρ₀ f_v·n̂ there, eq. 16). Analytic solids are integrated on the wall lattice;
 //! meshes and 2D sections at area-weighted surface samples (geometry::surface_samples), each
-//! taking the Shepard mean of that extrapolation over the wet wall particles of its side.
+//! taking the Shepard mean of that extrapolation over the wall particles of its side that bear
+//! the water (wet, or dry and pressed: `WallSet::bears`).
 
 use crate::geometry::{surface_samples, Shape, Solids, SurfaceSample};
 use crate::isph::{moment, Params};
@@ -65,15 +66,17 @@ fn sampled<const D: usize>(
     add: &mut impl FnMut(Vector<D>, Vector<D>),
 ) {
     let grid = CellGrid::new(&w.pos, par.radius, &par.periodic);
+    let hold = 0.5 * par.accel.norm();
     let mut near = Vec::new();
     for s in samples {
         grid.neighbors_into(&s.x, &mut near);
         let (mut sum, mut weight) = (0.0, 0.0);
         for &k in &near {
             let k = k as usize;
-            // Wet particles of this solid on this side (a thin plate's other face has the
-            // opposite normal); dry ones stand for air, p = 0.
-            if w.solid[k] != body || w.dry[k] || w.normal[k].dot(&s.normal) <= 0.0 {
+            // Particles of this solid on this side (a thin plate's other face has the
+            // opposite normal) that bear the water, as in the corrector's gradient; the
+            // others stand for air, p = 0.
+            if w.solid[k] != body || !w.bears(k, hold) || w.normal[k].dot(&s.normal) <= 0.0 {
                 continue;
             }
             let wk = par

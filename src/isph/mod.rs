@@ -1,6 +1,7 @@
 //! The projection ISPH step of the paper (§2) with the boundary of §3, as a short sequence
 //! of named phases (DESIGN §2). Each phase is one function in its own file.
 
+mod contact;
 mod corrector;
 pub mod density;
 mod forces;

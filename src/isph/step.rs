@@ -8,6 +8,7 @@
 //! trapezoid (uⁿ + u^{n+1})/2 of DESIGN §2) amplifies, θ = 0 (symplectic Euler) is neutral,
 //! θ = ½ (default) damps; measured on the still tank in ARCHITECTURE.md.
 
+use super::contact;
 use super::{
     corrector, density, health, ppe, predictor, shifting, sps, timestep, BlowUpError, Neighborhood,
     Params, State,
@@ -49,6 +50,8 @@ pub struct StepReport {
     pub u_max: f64,
     /// The Δt limit of the next step (checked against a fixed Δt).
     pub dt_limit: f64,
+    /// Fluid particles the wall contact put back (contact.rs): the penetration count.
+    pub wall_contacts: usize,
     pub times: PhaseTimes,
 }
 
@@ -135,6 +138,8 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
             *x += d;
         }
     }
+    let mut u_new = u_new;
+    let wall_contacts = contact::apply(par, &nb, &st.walls, &mut pos_new, &mut u_new);
     for x in pos_new.iter_mut() {
         *x = par.periodic.wrap(x);
     }
@@ -180,6 +185,7 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
         density_error,
         u_max,
         dt_limit,
+        wall_contacts,
         times,
     })
 }

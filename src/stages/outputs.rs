@@ -39,7 +39,7 @@ pub struct Outputs {
     pub counters: Counters,
 }
 
-const SOLVER_COLUMNS: [&str; 13] = [
+const SOLVER_COLUMNS: [&str; 14] = [
     "t",
     "dt",
     "alpha",
@@ -49,6 +49,7 @@ const SOLVER_COLUMNS: [&str; 13] = [
     "density_error",
     "u_max",
     "dt_limit",
+    "wall_contacts",
     "wall_neighbors",
     "wall_assembly",
     "wall_solve",
@@ -184,6 +185,7 @@ impl Outputs {
             rep.density_error,
             rep.u_max,
             rep.dt_limit,
+            rep.wall_contacts as f64,
             t.neighbors,
             t.assembly,
             t.solve,

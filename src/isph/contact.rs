@@ -1,0 +1,60 @@
+//! Wall contact at the position update, the collision model of MPS (Koshizuka & Oka 1996;
+//! Lee et al. 2011, J. Comput. Phys. 230) between fluid and wall particles: a fluid particle
+//! that would come closer than d₀/2 to a wall particle is put back at d₀/2 from it along the
+//! line of centres and loses its velocity towards it (inelastic), relative to the wall's own
+//! velocity. The PPE keeps water off walls only where it has pressure: a free-surface
+//! particle has p = 0, and the one- or two-particle-thick tip of a surge on a dry bed has no
+//! pressure at all, so nothing stopped it sinking through the floor (ARCHITECTURE departure
+//! 14). Fluid and wall particles share one lattice, so at rest no fluid particle is closer
+//! than d₀ to a wall particle and this never acts; a particle sliding along a floor meets it
+//! only when it reaches the wall face above a wall particle. Being isotropic, it needs no
+//! normal, so the convex corners of boxes (where a wall particle's normal is one face's) are
+//! handled like faces; a thin plate's far side is already out of the neighbour lists.
+
+use super::{Neighborhood, Params};
+use crate::particles::WallSet;
+use crate::Vector;
+use rayon::prelude::*;
+
+/// The closest distance between a fluid and a wall particle allowed, in units of d₀.
+pub const CONTACT_DISTANCE: f64 = 0.5;
+
+/// Applies the contact to the new positions and velocities; returns how many particles it
+/// moved (solver.csv `wall_contacts`, the penetration count).
+pub fn apply<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    pos: &mut [Vector<D>],
+    vel: &mut [Vector<D>],
+) -> usize {
+    let nf = nb.n_fluid;
+    let r_min = CONTACT_DISTANCE * par.d0;
+    pos.par_iter_mut()
+        .zip(vel.par_iter_mut())
+        .enumerate()
+        .map(|(i, (x, u))| {
+            let mut moved = false;
+            for &j in nb.fluid.of(i) {
+                let j = j as usize;
+                if !nb.is_wall(j) {
+                    continue;
+                }
+                let w = j - nf;
+                let r = par.periodic.displacement(x, &walls.pos[w]);
+                let dist = r.norm();
+                if dist >= r_min || dist == 0.0 {
+                    continue;
+                }
+                let e = r / dist;
+                *x += e * (r_min - dist);
+                let un = (*u - walls.wall_vel[w]).dot(&e);
+                if un < 0.0 {
+                    *u -= e * un;
+                }
+                moved = true;
+            }
+            usize::from(moved)
+        })
+        .sum()
+}
