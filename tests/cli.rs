@@ -330,11 +330,12 @@ fn simulate_writes_the_stage_files() {
         assert!(w[1][0] > w[0][0]);
     }
 
+    let solver_times: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     let (header, rows) = read_csv(&stage.join("gauges.csv")).unwrap();
     assert_eq!(header, ["t", "p_bottom", "level"]);
-    assert_eq!(rows.len(), frames.len());
-    for (r, (t, _)) in rows.iter().zip(&frames) {
-        assert_eq!(r[0], *t);
+    let probes = probe_times(&solver_times, 1e-3);
+    assert_eq!(rows.iter().map(|r| r[0]).collect::<Vec<_>>(), probes);
+    for r in &rows {
         assert!(r.iter().all(|v| v.is_finite()), "{r:?}");
     }
     let (header, rows) = read_csv(&stage.join("forces.csv")).unwrap();
@@ -354,7 +355,7 @@ fn simulate_writes_the_stage_files() {
             "wall0_My_s"
         ]
     );
-    assert_eq!(rows.len(), frames.len());
+    assert_eq!(rows.iter().map(|r| r[0]).collect::<Vec<_>>(), probes);
     assert!(rows.iter().flatten().all(|v| v.is_finite()));
     assert!(temp_leftovers(&dir).is_empty());
 }
@@ -673,10 +674,31 @@ fn blow_up_from_the_speed_bound_keeps_earlier_frames() {
     let (_, rows) = read_csv(&stage.join("solver.csv")).unwrap();
     assert_eq!(rows.len() as u64, step - 1);
     assert!(rows.iter().flatten().all(|v| v.is_finite()));
-    let (_, rows) = read_csv(&stage.join("gauges.csv")).unwrap();
-    assert_eq!(rows.len(), frames.len());
-    let (_, rows) = read_csv(&stage.join("forces.csv")).unwrap();
-    assert_eq!(rows.len(), frames.len());
+    let probes = probe_times(&rows.iter().map(|r| r[0]).collect::<Vec<_>>(), 1e-3);
+    for table in ["gauges.csv", "forces.csv"] {
+        let (_, rows) = read_csv(&stage.join(table)).unwrap();
+        assert_eq!(
+            rows.iter().map(|r| r[0]).collect::<Vec<_>>(),
+            probes,
+            "{table}"
+        );
+    }
+}
+
+/// The times of the gauge and force rows for steps ending at `steps` (solver.csv) and
+/// `output.probe_interval` = `every`: t = 0, then the first step at or after each multiple.
+fn probe_times(steps: &[f64], every: f64) -> Vec<f64> {
+    let mut out = vec![0.0];
+    let mut next = every;
+    for &t in steps {
+        if t >= next - 1e-12 {
+            out.push(t);
+            while next <= t + 1e-12 {
+                next += every;
+            }
+        }
+    }
+    out
 }
 
 // 7. Unwritable output.

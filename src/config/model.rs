@@ -266,6 +266,8 @@ pub struct Gauge {
 pub struct Output {
     /// Simulated seconds between frames (0: no frames but the first and last).
     pub frame_interval: f64,
+    /// Simulated seconds between the rows of gauges.csv and forces.csv (0: every step).
+    pub probe_interval: f64,
     pub gauges: Vec<Gauge>,
 }
 

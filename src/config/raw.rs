@@ -235,6 +235,7 @@ pub struct BlowUp {
 #[serde(deny_unknown_fields)]
 pub struct Output {
     pub frame_interval: Option<Num>,
+    pub probe_interval: Option<Num>,
     #[serde(default)]
     pub gauges: Vec<Gauge>,
 }

@@ -260,6 +260,15 @@ fn output(raw: &raw::Output, path: &YamlPath, dim: usize) -> Checked<model::Outp
             Range::NON_NEGATIVE,
             Unit::Second,
         )?,
+        // 1 kHz: the paper's 15 Hz filter at flume scale needs many samples per period,
+        // and a peak between frames was missed at the 50 Hz of frames.
+        probe_interval: real_or(
+            raw.probe_interval.as_ref(),
+            1.0e-3,
+            &path.key("probe_interval"),
+            Range::NON_NEGATIVE,
+            Unit::Second,
+        )?,
         gauges,
     })
 }

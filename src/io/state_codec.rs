@@ -285,7 +285,7 @@ mod tests {
         );
         assert_eq!(
             pin,
-            (2, 1174, 0xf551_d254_19b2_b269),
+            (3, 1174, 0xf551_d254_19b2_b269),
             "layout changed: bump FORMAT_VERSION and update this pin"
         );
     }

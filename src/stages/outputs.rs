@@ -18,6 +18,8 @@ pub struct Counters {
     pub frame: u64,
     /// Simulated time of the next frame (0 before frame 0).
     pub next_frame: f64,
+    /// Simulated time of the next gauge and force rows (0 before the first).
+    pub next_probe: f64,
     /// Simulated time of the next checkpoint (infinite without `every_time`).
     pub next_checkpoint: f64,
     /// Pressure-solver iterations and unconverged solves so far.
@@ -121,6 +123,17 @@ fn force_row<const D: usize>(time: f64, forces: &[BodyForce<D>]) -> Vec<f64> {
     row
 }
 
+/// Moves `next` past `time` by whole `interval`s; an interval of 0 stops (`next` = +∞).
+fn advance(next: &mut f64, interval: f64, time: f64) {
+    if interval > 0.0 {
+        while *next <= time + 1e-12 {
+            *next += interval;
+        }
+    } else {
+        *next = f64::INFINITY;
+    }
+}
+
 /// The name of frame `k`, and the frame index of a file name.
 pub fn frame_name(k: u64) -> String {
     format!("fluid_{k:06}.vtu")
@@ -144,6 +157,7 @@ impl Outputs {
             counters: Counters {
                 frame: 0,
                 next_frame: 0.0,
+                next_probe: 0.0,
                 next_checkpoint: case.simulate.checkpoint.every_time.unwrap_or(f64::INFINITY),
                 iterations: 0,
                 unconverged: 0,
@@ -193,13 +207,8 @@ impl Outputs {
         ]);
     }
 
-    /// Gauge and force rows, the next frame file and the rewritten tables.
-    pub fn frame<const D: usize>(
-        &mut self,
-        case: &Case,
-        sim: &Simulation<D>,
-        dir: &Path,
-    ) -> Result<(), IoError> {
+    /// Gauge and force rows at this time (every `output.probe_interval`).
+    pub fn probe<const D: usize>(&mut self, case: &Case, sim: &Simulation<D>) {
         let time = sim.state.time;
         let mut row = vec![time];
         for g in &case.output.gauges {
@@ -207,19 +216,30 @@ impl Outputs {
         }
         self.gauges.push_row(&row);
         self.forces.push_row(&force_row(time, &sim.body_forces()));
+        match case.output.probe_interval {
+            // Every step.
+            0.0 => self.counters.next_probe = time,
+            every => advance(&mut self.counters.next_probe, every, time),
+        }
+    }
+
+    /// The next frame file and the rewritten tables.
+    pub fn frame<const D: usize>(
+        &mut self,
+        case: &Case,
+        sim: &Simulation<D>,
+        dir: &Path,
+    ) -> Result<(), IoError> {
+        let time = sim.state.time;
         let name = frame_name(self.counters.frame);
         io::write_vtu(&dir.join(&name), &sim.state.fluid.point_cloud())?;
         self.pvd.push(time, name);
         self.counters.frame += 1;
-        let interval = case.output.frame_interval;
-        let c = &mut self.counters;
-        if interval > 0.0 {
-            while c.next_frame <= time + 1e-12 {
-                c.next_frame += interval;
-            }
-        } else {
-            c.next_frame = f64::INFINITY;
-        }
+        advance(
+            &mut self.counters.next_frame,
+            case.output.frame_interval,
+            time,
+        );
         self.flush(dir)
     }
 
@@ -234,6 +254,7 @@ impl Outputs {
         let Counters {
             frame,
             next_frame,
+            next_probe,
             next_checkpoint,
             iterations,
             unconverged,
@@ -246,6 +267,7 @@ impl Outputs {
         }
         w.u64(*frame);
         w.f64(*next_frame);
+        w.f64(*next_probe);
         w.f64(*next_checkpoint);
         w.u64(*iterations);
         w.u64(*unconverged);
@@ -263,6 +285,7 @@ impl Outputs {
         let counters = Counters {
             frame: r.u64("frame counter")?,
             next_frame: r.f64("next frame time")?,
+            next_probe: r.f64("next probe time")?,
             next_checkpoint: r.f64("next checkpoint time")?,
             iterations: r.u64("iteration count")?,
             unconverged: r.u64("unconverged count")?,

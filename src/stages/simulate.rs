@@ -119,6 +119,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
         Some((out, _)) => out,
         None => {
             let mut out = Outputs::new(case);
+            out.probe(case, &sim);
             out.frame(case, &sim, dir)?;
             out
         }
@@ -157,7 +158,11 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
         }
         out.push_step(sim.state.time, &rep);
         let time = sim.state.time;
-        if time >= out.counters.next_frame - 1e-12 || time >= end - 1e-12 {
+        let last = time >= end - 1e-12;
+        if time >= out.counters.next_probe - 1e-12 || last {
+            out.probe(case, &sim);
+        }
+        if time >= out.counters.next_frame - 1e-12 || last {
             out.frame(case, &sim, dir)?;
         }
         let stop = interrupt::requested();
