@@ -36,6 +36,12 @@ simulate:
   alpha: 0.1
   turbulence: sps
   shifting: { coefficient: 2.0, max_fraction: 0.1 }
+post:
+  # The paper's treatment (§4.2): 15 Hz low-pass, per pass, forward and backward.
+  cutoff_hz: 15
+  order: 4
+  body: girder
+  design: { width: 0.10, depth: 0.05, velocity_gauge: probe }
 output:
   frame_interval: 0.02
   gauges:

@@ -303,8 +303,13 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             d0,
             duration,
             repeat,
+            case,
         } => {
-            println!("{}", crate::bench::run(d0, *duration, *repeat, &overrides)?);
+            let case = case.as_deref();
+            println!(
+                "{}",
+                crate::bench::run(case, d0, *duration, *repeat, &overrides)?
+            );
             Ok(())
         }
     }

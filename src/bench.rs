@@ -118,27 +118,33 @@ struct Job {
 
 /// Every case `repeat` times, round-robin (so the machine's load drifts over all cases alike),
 /// reporting the median run of each. `overrides` apply to every case (e.g. a preconditioner).
+/// With `case`, that case at each d₀; otherwise the dam break at each d₀ and the 3D tank.
 pub fn run(
+    case: Option<&Path>,
     d0s: &[f64],
     duration: f64,
     repeat: usize,
     overrides: &[config::Override],
 ) -> anyhow::Result<String> {
+    let ladder = case.unwrap_or(Path::new("cases/dam_break_2d.yaml"));
     let mut jobs = Vec::new();
     for &d0 in d0s {
         let mut sets = overrides.to_vec();
         sets.push(config::parse_override(&format!("resolution.d0={d0}"))?);
+        let case = config::load_case(ladder, &sets)?;
         jobs.push(Job {
-            label: format!("dam_break_2d d0={d0}"),
-            case: config::load_case(Path::new("cases/dam_break_2d.yaml"), &sets)?,
-            dimension: 2,
+            label: format!("{} d0={d0}", case.name),
+            dimension: case.dimension,
+            case,
         });
     }
-    jobs.push(Job {
-        label: "hydrostatic_3d".into(),
-        case: config::load_case(Path::new("cases/hydrostatic_3d.yaml"), overrides)?,
-        dimension: 3,
-    });
+    if case.is_none() {
+        jobs.push(Job {
+            label: "hydrostatic_3d".into(),
+            case: config::load_case(Path::new("cases/hydrostatic_3d.yaml"), overrides)?,
+            dimension: 3,
+        });
+    }
     let mut runs: Vec<Vec<Sample>> = jobs.iter().map(|_| Vec::new()).collect();
     for round in 0..repeat.max(1) {
         for (job, out) in jobs.iter().zip(runs.iter_mut()) {

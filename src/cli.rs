@@ -77,5 +77,8 @@ pub enum Command {
         /// Runs per case (round-robin); the table reports the median.
         #[arg(long, default_value_t = 3)]
         repeat: usize,
+        /// A case to run at the d0 ladder instead of the dam break and the 3D still tank.
+        #[arg(long)]
+        case: Option<std::path::PathBuf>,
     },
 }
