@@ -130,11 +130,21 @@ impl<const D: usize> Simulation<D> {
     }
 
     /// Values of a gauge: pressure [Pa], velocity components [m/s], or water level [m].
+    /// A wall-pressure gauge with no wall particle bearing water near it reads 0 (air).
     pub fn gauge(&self, g: &Gauge) -> Vec<f64> {
         let at = Vector::<D>::from_iterator(g.at.iter().copied());
         let f = &self.state.fluid;
         let par = &self.par;
         match g.kind {
+            GaugeKind::WallPressure => {
+                let w = &self.state.walls;
+                let hold = 0.5 * par.accel.norm();
+                let near = (0..w.len()).filter(|&k| {
+                    w.bears(k, hold)
+                        && par.periodic.displacement(&at, &w.pos[k]).norm() < par.radius
+                });
+                vec![crate::forces::face_pressure_mean(par, w, &at, near).unwrap_or(0.0)]
+            }
             GaugeKind::Level => {
                 let z = D - 1;
                 let top = f

@@ -60,3 +60,36 @@ fn submerged_rotated_box_feels_its_buoyancy() {
         assert!(m.abs() < 0.01 * buoyancy * 0.4, "{name}: moment {m}");
     }
 }
+
+/// The wall-pressure gauge reads the hydrostatic face pressure ρ g (H − z) on the floor and a
+/// side wall of the still tank, and 0 on the dry wall above the water line. Tolerance 10⁻⁴
+/// ρgH: the face pressure of the surface integral is exact to 10⁻⁸ on the still box above.
+#[test]
+fn wall_pressure_gauge_reads_hydrostatics_and_air() {
+    use washout::config::model::{Gauge, GaugeKind};
+    let case = common::case("hydrostatic_2d.yaml", &[]);
+    let mut sim = Simulation::<2>::new(&case).unwrap();
+    for _ in 0..100 {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+    }
+    let rho_g = case.fluid.density * case.fluid.gravity;
+    let depth = 1.0;
+    for (at, expected) in [
+        ([0.25, 0.0], rho_g * depth),
+        ([0.0, 0.5], rho_g * 0.5),
+        ([0.5, 0.25], rho_g * 0.75),
+        ([0.0, 1.2], 0.0),
+    ] {
+        let gauge = Gauge {
+            name: "sensor".into(),
+            kind: GaugeKind::WallPressure,
+            at: at.to_vec(),
+        };
+        let p = sim.gauge(&gauge)[0];
+        eprintln!("wall pressure at {at:?}: {p:.4} Pa, expected {expected:.4}");
+        assert!(
+            (p - expected).abs() < 1e-4 * rho_g * depth,
+            "wall pressure at {at:?}: {p} vs {expected}"
+        );
+    }
+}

@@ -253,6 +253,9 @@ pub enum GaugeKind {
     Velocity,
     /// Water level: the highest fluid particle within one d₀ (horizontally) of the point.
     Level,
+    /// A pressure sensor on a wall: the face pressure at the point (on the wall's surface)
+    /// from the wall particles that bear the water, as in the surface integral of forces.
+    WallPressure,
 }
 
 #[derive(Debug, Clone, PartialEq)]

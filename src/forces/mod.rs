@@ -6,7 +6,7 @@ mod centre;
 mod surface;
 
 pub use centre::centre;
-pub use surface::SurfaceIntegral;
+pub use surface::{face_pressure_mean, SurfaceIntegral};
 
 use crate::isph::WallForce;
 use crate::Vector;

@@ -70,25 +70,33 @@ fn sampled<const D: usize>(
     let mut near = Vec::new();
     for s in samples {
         grid.neighbors_into(&s.x, &mut near);
-        let (mut sum, mut weight) = (0.0, 0.0);
-        for &k in &near {
-            let k = k as usize;
-            // Particles of this solid on this side (a thin plate's other face has the
-            // opposite normal) that bear the water, as in the corrector's gradient; the
-            // others stand for air, p = 0.
-            if w.solid[k] != body || !w.bears(k, hold) || w.normal[k].dot(&s.normal) <= 0.0 {
-                continue;
-            }
-            let wk = par
-                .kernel
-                .w(par.periodic.displacement(&s.x, &w.pos[k]).norm());
-            sum += wk * face_pressure(par, w, k, &s.x);
-            weight += wk;
-        }
-        if weight > 0.0 {
-            add(s.x, -s.normal * (sum / weight * s.area));
+        // Particles of this solid on this side (a thin plate's other face has the opposite
+        // normal) that bear the water, as in the corrector's gradient; the others stand for
+        // air, p = 0.
+        let candidates = near.iter().map(|&k| k as usize).filter(|&k| {
+            w.solid[k] == body && w.bears(k, hold) && w.normal[k].dot(&s.normal) > 0.0
+        });
+        if let Some(p) = face_pressure_mean(par, w, &s.x, candidates) {
+            add(s.x, -s.normal * (p * s.area));
         }
     }
+}
+
+/// The Shepard mean, with kernel weights on the distance to x, of the face pressure at x
+/// extrapolated from each of the wall particles `near`; None when there are none (air).
+pub fn face_pressure_mean<const D: usize>(
+    par: &Params<D>,
+    w: &WallSet<D>,
+    x: &Vector<D>,
+    near: impl Iterator<Item = usize>,
+) -> Option<f64> {
+    let (mut sum, mut weight) = (0.0, 0.0);
+    for k in near {
+        let wk = par.kernel.w(par.periodic.displacement(x, &w.pos[k]).norm());
+        sum += wk * face_pressure(par, w, k, x);
+        weight += wk;
+    }
+    (weight > 0.0).then(|| sum / weight)
 }
 
 /// Flat faces of boxes and tanks: each first-layer wall particle stands for an area d₀^(D−1)

@@ -130,7 +130,7 @@ pub fn gauge_rows(
                 "m",
                 peak(&column(header, rows, &g.name)?)?.max,
             ),
-            GaugeKind::Pressure => push(
+            GaugeKind::Pressure | GaugeKind::WallPressure => push(
                 &g.name,
                 "pressure",
                 "Pa",
