@@ -686,10 +686,11 @@ fn blow_up_from_the_speed_bound_keeps_earlier_frames() {
 }
 
 /// The times of the gauge and force rows for steps ending at `steps` (solver.csv) and
-/// `output.probe_interval` = `every`: t = 0, then the first step at or after each multiple.
+/// `output.probe_interval` = `every`: the first step, then the first step at or after each
+/// multiple (none at t = 0, before the first pressure solve).
 fn probe_times(steps: &[f64], every: f64) -> Vec<f64> {
-    let mut out = vec![0.0];
-    let mut next = every;
+    let mut out = Vec::new();
+    let mut next = 0.0;
     for &t in steps {
         if t >= next - 1e-12 {
             out.push(t);

@@ -18,7 +18,7 @@ pub struct Counters {
     pub frame: u64,
     /// Simulated time of the next frame (0 before frame 0).
     pub next_frame: f64,
-    /// Simulated time of the next gauge and force rows (0 before the first).
+    /// Simulated time of the next gauge and force rows (0: the first row is after step 1).
     pub next_probe: f64,
     /// Simulated time of the next checkpoint (infinite without `every_time`).
     pub next_checkpoint: f64,

@@ -118,8 +118,9 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
     let mut out = match restored {
         Some((out, _)) => out,
         None => {
+            // No gauge or force row at t = 0: the pressure exists only after the first solve
+            // (a row of zero forces there put a step into the filtered history).
             let mut out = Outputs::new(case);
-            out.probe(case, &sim);
             out.frame(case, &sim, dir)?;
             out
         }
