@@ -70,7 +70,7 @@ impl<const D: usize> Simulation<D> {
         };
         let solids = Solids::from_config(&case.walls);
         Simulation {
-            surface: SurfaceIntegral::new(&solids, par.d0),
+            surface: SurfaceIntegral::new(&par, &solids, &state.walls),
             centres: case.walls.iter().map(crate::forces::centre).collect(),
             par,
             state,
@@ -138,9 +138,8 @@ impl<const D: usize> Simulation<D> {
         match g.kind {
             GaugeKind::WallPressure => {
                 let w = &self.state.walls;
-                let hold = 0.5 * par.accel.norm();
                 let near = (0..w.len()).filter(|&k| {
-                    w.bears(k, hold)
+                    w.bears(k, par.bear_hold)
                         && par.periodic.displacement(&at, &w.pos[k]).norm() < par.radius
                 });
                 vec![crate::forces::face_pressure_mean(par, w, &at, near).unwrap_or(0.0)]

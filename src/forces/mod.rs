@@ -14,7 +14,8 @@ use crate::Vector;
 /// Both evaluations for one solid; 2D values are per unit width.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BodyForce<const D: usize> {
-    /// Pair forces (the reaction of the step's force on the fluid).
+    /// Pair forces: symmetric pressure pairs over the corrector's neighbours, Morris viscous
+    /// pairs (isph::wall_forces).
     pub pair: WallForce<D>,
     /// −∮ p n dA at the surface (pressure only), and its moment about the centre.
     pub surface: Vector<D>,

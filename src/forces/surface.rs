@@ -12,21 +12,50 @@ use crate::neighbors::CellGrid;
 use crate::particles::WallSet;
 use crate::Vector;
 
-/// Surface samples of every mesh solid, made once (fixed solids; issue 6 moves them).
+/// A surface sample and the wall particles that can give its pressure: those of its solid,
+/// on its side (a thin plate's other face has the opposite normal), within the support.
+struct Sampled<const D: usize> {
+    sample: SurfaceSample<D>,
+    near: Vec<u32>,
+}
+
+/// Surface samples of every mesh solid with their wall neighbours, made once: the walls are
+/// fixed (issue 6 moves them).
 pub struct SurfaceIntegral<const D: usize> {
-    samples: Vec<Option<Vec<SurfaceSample<D>>>>,
+    samples: Vec<Option<Vec<Sampled<D>>>>,
 }
 
 impl<const D: usize> SurfaceIntegral<D> {
     /// Samples d₀/2 apart, so every sample has first-layer wall particles within the support.
-    pub fn new(solids: &Solids<D>, d0: f64) -> Self {
-        SurfaceIntegral {
-            samples: solids
-                .shapes
-                .iter()
-                .map(|s| surface_samples(s, 0.5 * d0))
-                .collect(),
-        }
+    pub fn new(par: &Params<D>, solids: &Solids<D>, walls: &WallSet<D>) -> Self {
+        let grid = CellGrid::new(&walls.pos, par.radius, &par.periodic);
+        let mut found = Vec::new();
+        let samples = solids
+            .shapes
+            .iter()
+            .enumerate()
+            .map(|(body, shape)| {
+                let samples = surface_samples(shape, 0.5 * par.d0)?;
+                let with_walls = samples
+                    .into_iter()
+                    .map(|sample| {
+                        grid.neighbors_into(&sample.x, &mut found);
+                        let near = found
+                            .iter()
+                            .copied()
+                            .filter(|&k| {
+                                let k = k as usize;
+                                walls.solid[k] as usize == body
+                                    && walls.normal[k].dot(&sample.normal) > 0.0
+                            })
+                            .collect();
+                        Sampled { sample, near }
+                    })
+                    .collect();
+                Some(with_walls)
+            })
+            .collect();
+        SurfaceIntegral { samples }
     }
 
     /// (force, moment about `centre`) on solid `body`.
@@ -46,7 +75,7 @@ impl<const D: usize> SurfaceIntegral<D> {
             (0..3).for_each(|k| m[k] += dm[k]);
         };
         match &self.samples[body as usize] {
-            Some(samples) => sampled(par, walls, body, samples, &mut add),
+            Some(samples) => sampled(par, walls, samples, &mut add),
             None => lattice(par, solids, walls, body, &mut add),
         }
         (f, m)
@@ -61,22 +90,17 @@ fn face_pressure<const D: usize>(par: &Params<D>, w: &WallSet<D>, k: usize, x: &
 fn sampled<const D: usize>(
     par: &Params<D>,
     w: &WallSet<D>,
-    body: u16,
-    samples: &[SurfaceSample<D>],
+    samples: &[Sampled<D>],
     add: &mut impl FnMut(Vector<D>, Vector<D>),
 ) {
-    let grid = CellGrid::new(&w.pos, par.radius, &par.periodic);
-    let hold = 0.5 * par.accel.norm();
-    let mut near = Vec::new();
-    for s in samples {
-        grid.neighbors_into(&s.x, &mut near);
-        // Particles of this solid on this side (a thin plate's other face has the opposite
-        // normal) that bear the water, as in the corrector's gradient; the others stand for
+    for Sampled { sample: s, near } in samples {
+        // Those that bear the water, as in the corrector's gradient; the others stand for
         // air, p = 0.
-        let candidates = near.iter().map(|&k| k as usize).filter(|&k| {
-            w.solid[k] == body && w.bears(k, hold) && w.normal[k].dot(&s.normal) > 0.0
-        });
-        if let Some(p) = face_pressure_mean(par, w, &s.x, candidates) {
+        let bearing = near
+            .iter()
+            .map(|&k| k as usize)
+            .filter(|&k| w.bears(k, par.bear_hold));
+        if let Some(p) = face_pressure_mean(par, w, &s.x, bearing) {
             add(s.x, -s.normal * (p * s.area));
         }
     }

@@ -16,8 +16,6 @@ pub struct SurfaceSample<const D: usize> {
     pub normal: Vector<D>,
     /// Length (2D, per unit depth) or area (3D) the sample stands for.
     pub area: f64,
-    /// The face (3D) or segment (2D) it lies on: the side tag of wall particles there.
-    pub side: u32,
 }
 
 /// Samples at most `spacing` apart on a mesh or section; `None` for analytic shapes, whose
@@ -36,7 +34,7 @@ fn vector<const D: usize>(c: &[f64]) -> Vector<D> {
 
 fn section_samples<const D: usize>(section: &Section, spacing: f64) -> Vec<SurfaceSample<D>> {
     let mut out = Vec::new();
-    for (k, s) in section.segments.iter().enumerate() {
+    for s in &section.segments {
         let (a, b) = (vector::<D>(&s.a), vector::<D>(&s.b));
         let len = (b - a).norm();
         let n = (len / spacing).ceil().max(1.0) as usize;
@@ -46,7 +44,6 @@ fn section_samples<const D: usize>(section: &Section, spacing: f64) -> Vec<Surfa
                 x: a + (b - a) * t,
                 normal: vector(&s.normal),
                 area: len / n as f64,
-                side: k as u32,
             });
         }
     }
@@ -66,14 +63,7 @@ fn mesh_samples<const D: usize>(mesh: &MeshSolid, spacing: f64) -> Vec<SurfaceSa
         let normal = vector::<D>(&mesh.face_normal(k));
         let area = 0.5 * u.cross(&v).norm() / (n * n) as f64;
         let at = |i: f64, j: f64| a + u * (i / n as f64) + v * (j / n as f64);
-        let mut push = |x: Vector<D>| {
-            out.push(SurfaceSample {
-                x,
-                normal,
-                area,
-                side: k as u32,
-            })
-        };
+        let mut push = |x: Vector<D>| out.push(SurfaceSample { x, normal, area });
         for i in 0..n {
             for j in 0..n - i {
                 let (fi, fj) = (i as f64, j as f64);

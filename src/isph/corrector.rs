@@ -54,7 +54,7 @@ pub(super) fn in_gradient<const D: usize>(
     i: usize,
     j: usize,
 ) -> bool {
-    j != i && (!nb.is_wall(j) || walls.bears(j - nb.n_fluid, 0.5 * par.accel.norm()))
+    j != i && (!nb.is_wall(j) || walls.bears(j - nb.n_fluid, par.bear_hold))
 }
 
 /// L = M⁻¹ for the moment matrix M = Σ_j V x_ji ⊗ ∇W_ij (M = I on a full lattice); the identity

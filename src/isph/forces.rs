@@ -46,6 +46,7 @@ pub fn moment<const D: usize>(r: &Vector<D>, f: &Vector<D>) -> [f64; 3] {
 /// continuum's: κ = 0.9923 for Wendland C2, h = 1.5 d₀, in 2D; the still box got 0.9923 ρgV
 /// before this normalisation). The pressure pair force is divided by κ, so it is exact for a
 /// uniform and, by the symmetry of the pairs about the face, a linear pressure on flat faces.
+/// Computed once, into `Params::face_flux`.
 pub fn lattice_face_flux<const D: usize>(par: &Params<D>) -> f64 {
     let n = (par.radius / par.d0).ceil() as i64 + 1;
     let lateral = (2 * n + 1).pow(D as u32 - 1);
@@ -83,7 +84,6 @@ pub fn wall_forces<const D: usize>(
     centre: &Vector<D>,
 ) -> WallForce<D> {
     let nf = nb.n_fluid;
-    let kappa = lattice_face_flux(par);
     let of_body = |j: usize| nb.is_wall(j) && walls.solid[j - nf] == body;
     let per_particle = |i: usize| {
         // F_p, F_v (D components each), then the moments of the two.
@@ -128,9 +128,9 @@ pub fn wall_forces<const D: usize>(
     let parts: Vec<[f64; 12]> = (0..nf).into_par_iter().map(per_particle).collect();
     let sum = |k: usize| crate::reduce::sum(nf, |i| parts[i][k]);
     WallForce {
-        pressure: Vector::<D>::from_fn(|k, _| sum(k) / kappa),
+        pressure: Vector::<D>::from_fn(|k, _| sum(k) / par.face_flux),
         viscous: Vector::<D>::from_fn(|k, _| sum(D + k)),
-        moment: [0, 1, 2].map(|k| sum(2 * D + k) / kappa + sum(2 * D + 3 + k)),
+        moment: [0, 1, 2].map(|k| sum(2 * D + k) / par.face_flux + sum(2 * D + 3 + k)),
     }
 }
 

@@ -58,6 +58,11 @@ pub struct Params<const D: usize> {
     /// pressure is then pinned to zero in the PPE.
     pub pin_pressure: bool,
     pub gradient: GradientForm,
+    /// How hard the water must press on a dry wall for it to bear (`WallSet::bears`):
+    /// |g|/2 (ARCHITECTURE departure 6).
+    pub bear_hold: f64,
+    /// κ of the symmetric pressure pairs on a flat lattice face (isph::forces).
+    pub face_flux: f64,
 }
 
 /// Σ_lattice W(|x_k|) over a full lattice of spacing d0 around a lattice point.
@@ -103,7 +108,7 @@ impl<const D: usize> Params<D> {
             axes[a] = Some((lo[a], hi[a]));
         }
         let s = &case.simulate;
-        Params {
+        let mut par = Params {
             kernel,
             d0: r.d0,
             radius: kernel.support(),
@@ -133,7 +138,11 @@ impl<const D: usize> Params<D> {
                     !matches!(w, crate::config::model::Solid::Tank { open_top: true, .. })
                 }),
             gradient: GradientForm::Corrected,
-        }
+            bear_hold: 0.5 * accel.norm(),
+            face_flux: 1.0,
+        };
+        par.face_flux = super::forces::lattice_face_flux(&par);
+        par
     }
 
     /// α for a step of length dt (eq. 4; DESIGN §2: α = Δt/τ under adaptive Δt).
