@@ -2,9 +2,10 @@
 //! benchmarks share (step, forces on walls, gauges).
 
 use crate::config::model::{Case, Gauge, GaugeKind};
+use crate::coupling::{Coupling, Relaxation};
 use crate::forces::{BodyForce, SurfaceIntegral};
 use crate::geometry::Solids;
-use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport};
+use crate::isph::{self, BlowUpError, Neighborhood, Params, State, StepReport, WallForce};
 use crate::neighbors;
 use crate::particles::{FluidSet, WallSet};
 use crate::scenario::{self, SetupError, SetupReport};
@@ -22,6 +23,11 @@ pub struct Simulation<const D: usize> {
     /// Per solid: the point moments are taken about (forces::centre).
     pub centres: Vec<Vector<D>>,
     surface: SurfaceIntegral<D>,
+    /// The moving bodies' wall geometry in their body frames (their states: `state.bodies`).
+    pub coupling: Coupling<D>,
+    /// The fluid's force on each moving body over the last step (moments about its centre
+    /// of mass), in the order of `state.bodies`.
+    pub loads: Vec<crate::isph::WallForce<D>>,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -55,6 +61,7 @@ impl<const D: usize> Simulation<D> {
         let u0 = fluid.max_speed();
         let nf = fluid.len();
         let mut walls = walls;
+        let (coupling, bodies) = Coupling::new(case, &mut walls);
         let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
         crate::boundary::update_velocities(&par, &nb, &mut walls, &fluid.vel);
         let (rho0, _) = isph::density_and_surface(&par, &nb, &walls);
@@ -67,11 +74,14 @@ impl<const D: usize> Simulation<D> {
             dt: isph::initial_dt(&par, u0),
             f_max: par.accel.norm(),
             nu_t: vec![0.0; nf],
+            bodies,
         };
         let solids = Solids::from_config(&case.walls);
         Simulation {
             surface: SurfaceIntegral::new(&par, &solids, &state.walls),
             centres: case.walls.iter().map(crate::forces::centre).collect(),
+            loads: Vec::new(),
+            coupling,
             par,
             state,
             setup,
@@ -84,7 +94,17 @@ impl<const D: usize> Simulation<D> {
             let order = neighbors::cell_order(&self.state.fluid.pos, self.par.radius);
             self.state.fluid.permute(&order);
         }
-        isph::step(&self.par, &mut self.state)
+        let (report, loads) = if self.coupling.is_empty() {
+            isph::step(&self.par, &mut self.state, None)?
+        } else {
+            let mut relax = Relaxation::new(&self.coupling, &self.state.bodies);
+            isph::step(&self.par, &mut self.state, Some(&mut relax))?
+        };
+        let st = &mut self.state;
+        self.coupling
+            .advance(&mut st.bodies, &mut st.walls, &loads, report.dt);
+        self.loads = loads;
+        Ok(report)
     }
 
     pub fn neighborhood(&self) -> Neighborhood<D> {
@@ -98,14 +118,28 @@ impl<const D: usize> Simulation<D> {
     }
 
     /// Forces on every solid of the case, in the order of its `walls`: the pair forces and
-    /// the surface integral (forces::BodyForce), moments about each solid's centre.
+    /// the surface integral (forces::BodyForce), moments about each solid's centre. A moving
+    /// body reports the load of its last step (moments about its centre of mass); its surface
+    /// integral is not evaluated (NaN): the surface samples are placed for the solid at rest.
     pub fn body_forces(&self) -> Vec<BodyForce<D>> {
         let nb = self.neighborhood();
         let s = &self.state;
         let p = self.pressures();
+        let moving: Vec<u16> = self.coupling.solids().collect();
         (0..self.centres.len())
             .map(|b| {
                 let body = b as u16;
+                if let Some(k) = moving.iter().position(|&m| m == body) {
+                    return BodyForce {
+                        pair: self.loads.get(k).copied().unwrap_or(WallForce {
+                            pressure: Vector::<D>::zeros(),
+                            viscous: Vector::<D>::zeros(),
+                            moment: [0.0; 3],
+                        }),
+                        surface: Vector::<D>::repeat(f64::NAN),
+                        surface_moment: [f64::NAN; 3],
+                    };
+                }
                 let centre = &self.centres[b];
                 let pair = isph::wall_forces(
                     &self.par,

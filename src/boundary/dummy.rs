@@ -47,7 +47,8 @@ pub(super) fn pressure_rows<const D: usize>(
                 e.1 = -e.1 / sum;
             }
             entries.push((me, 1.0));
-            (entries, par.rho0 * par.accel.dot(&(moment / sum)))
+            let g_rel = par.accel - walls.wall_acc[w];
+            (entries, par.rho0 * g_rel.dot(&(moment / sum)))
         })
         .collect()
 }

@@ -67,7 +67,9 @@ pub(super) fn pressure_rows<const D: usize>(
         .into_par_iter()
         .map(|w| {
             let me = (nf + w) as u32;
-            let jump = -2.0 * walls.dist[w] * par.rho0 * walls.f_marker[w].dot(&walls.normal[w]);
+            // A moving wall carries its acceleration into the condition: ∂p/∂n̂ = ρ₀ (f − a_w)·n̂.
+            let f = walls.f_marker[w] - walls.wall_acc[w];
+            let jump = -2.0 * walls.dist[w] * par.rho0 * f.dot(&walls.normal[w]);
             if walls.dry[w] {
                 // Above the water line p_v is atmospheric: only the Neumann jump remains, which
                 // is zero on a side wall and holds a thin film or a falling jet off a floor.

@@ -4,6 +4,7 @@
 //! [`raw`] serde structs are deserialised from it, and the validator builds the model. Every
 //! error is a [`ConfigError`] naming the file and line (or override) and the YAML path.
 
+mod body;
 mod check;
 mod de;
 mod domain;

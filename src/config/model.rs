@@ -36,6 +36,8 @@ pub struct Case {
     pub walls: Vec<Solid>,
     /// One name per wall (`walls[i].name`, default `wall<i>`), unique: the column prefix in forces.csv.
     pub wall_names: Vec<String>,
+    /// Per wall: the rigid body it is (`walls[i].body`), None for a fixed solid.
+    pub bodies: Vec<Option<Body>>,
     pub domain: Domain,
     pub resolution: Resolution,
     pub simulate: Simulate,
@@ -68,6 +70,41 @@ pub struct Region {
     pub carve: bool,
     /// The closed mesh whose inside (signed distance < 0) is the water; None for a box.
     pub mesh: Option<MeshGeometry>,
+}
+
+/// A box or mesh moved by the fluid as a force-based Newton–Euler rigid body (issue 6).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Body {
+    /// kg/m³; the mass and inertia follow from the solid's volume (2D: its section, per metre).
+    pub density: f64,
+    /// Initial velocity of the centre of mass [m/s].
+    pub velocity: Vec<f64>,
+    pub supports: Vec<BodySupport>,
+}
+
+/// A support of a body; points are world points at the start, on (or in) the body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodySupport {
+    /// Its name in bodies.csv (default `s<k>`).
+    pub name: String,
+    pub kind: BodySupportKind,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum BodySupportKind {
+    /// The point rests on a horizontal plane at its own height, friction μ; bounded to a seat
+    /// of the given half length about the point when given.
+    Bearing {
+        at: Vec<f64>,
+        mu: f64,
+        seat_half_length: Option<f64>,
+    },
+    /// The point against the vertical plane x = at[0], pushing along `facing` (±1).
+    Stopper { at: Vec<f64>, facing: f64, mu: f64 },
+    /// The point held where it is up to `capacity` [N; N/m in 2D], then broken.
+    Anchor { at: Vec<f64>, capacity: f64 },
+    /// Every vertex of the body's outline against the floor z = height, friction μ.
+    Ground { height: f64, mu: f64 },
 }
 
 #[derive(Debug, Clone, PartialEq)]

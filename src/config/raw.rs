@@ -107,6 +107,59 @@ pub struct Wall {
     pub r#box: Option<SolidBox>,
     pub plane: Option<Plane>,
     pub mesh: Option<Mesh>,
+    /// Makes a box or mesh a rigid body moved by the fluid (issue 6).
+    pub body: Option<Body>,
+}
+
+/// A rigid body: its density, initial velocity and supports.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    pub density: Option<Num>,
+    pub velocity: Option<Vector>,
+    #[serde(default)]
+    pub supports: Vec<BodySupport>,
+}
+
+/// One support item: exactly one of the four (checked by the validator).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodySupport {
+    pub name: Option<String>,
+    pub bearing: Option<Bearing>,
+    pub stopper: Option<Stopper>,
+    pub anchor: Option<Anchor>,
+    pub ground: Option<Ground>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Bearing {
+    pub at: Vector,
+    pub mu: Num,
+    pub seat_half_length: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stopper {
+    pub at: Vector,
+    pub facing: Num,
+    pub mu: Option<Num>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Anchor {
+    pub at: Vector,
+    pub capacity: Num,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ground {
+    pub height: Num,
+    pub mu: Num,
 }
 
 #[derive(Debug, Deserialize)]

@@ -50,6 +50,19 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         .map(|(i, wall)| solid(wall, &root.key("walls").index(i), dimension, file))
         .collect::<Checked<Vec<_>>>()?;
     let wall_names = wall_names(&raw.walls, &root.key("walls"))?;
+    let bodies = raw
+        .walls
+        .iter()
+        .zip(&walls)
+        .enumerate()
+        .map(|(i, (wall, solid))| {
+            let path = root.key("walls").index(i).key("body");
+            wall.body
+                .as_ref()
+                .map(|b| super::body::body(b, solid, &path, dimension))
+                .transpose()
+        })
+        .collect::<Checked<Vec<_>>>()?;
     let no_domain = raw::Domain::default();
     let domain = domain(
         raw.domain.as_ref().unwrap_or(&no_domain),
@@ -79,6 +92,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         fluid,
         walls,
         wall_names,
+        bodies,
         domain,
         resolution,
         simulate,

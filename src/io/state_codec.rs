@@ -6,6 +6,7 @@ use super::binary::{Reader, Writer};
 use super::{CsvTable, PvdCollection};
 use crate::isph::State;
 use crate::particles::{FluidSet, WallSet};
+use crate::rigid::{decode_rigid, encode_rigid};
 use crate::Vector;
 
 type Read<T> = Result<T, String>;
@@ -92,6 +93,7 @@ fn encode_walls<const D: usize>(w: &mut Writer, s: &WallSet<D>) {
         dist,
         marker,
         wall_vel,
+        wall_acc,
         vel_visc,
         vel_div,
         p,
@@ -105,6 +107,7 @@ fn encode_walls<const D: usize>(w: &mut Writer, s: &WallSet<D>) {
     reals(w, dist);
     vectors(w, marker);
     vectors(w, wall_vel);
+    vectors(w, wall_acc);
     vectors(w, vel_visc);
     vectors(w, vel_div);
     reals(w, p);
@@ -121,6 +124,7 @@ fn decode_walls<const D: usize>(r: &mut Reader) -> Read<WallSet<D>> {
         dist: read_reals(r, "wall distances")?,
         marker: read_vectors(r, "markers")?,
         wall_vel: read_vectors(r, "wall velocities")?,
+        wall_acc: read_vectors(r, "wall accelerations")?,
         vel_visc: read_vectors(r, "wall viscous velocities")?,
         vel_div: read_vectors(r, "wall divergence velocities")?,
         p: read_reals(r, "wall pressures")?,
@@ -137,6 +141,7 @@ fn decode_walls<const D: usize>(r: &mut Reader) -> Read<WallSet<D>> {
         s.dist.len(),
         s.marker.len(),
         s.wall_vel.len(),
+        s.wall_acc.len(),
         s.vel_visc.len(),
         s.vel_div.len(),
         s.p.len(),
@@ -167,6 +172,7 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
         dt,
         f_max,
         nu_t,
+        bodies,
     } = s;
     encode_fluid(w, fluid);
     encode_walls(w, walls);
@@ -175,6 +181,7 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
     w.f64(*dt);
     w.f64(*f_max);
     reals(w, nu_t);
+    w.seq(bodies, encode_rigid);
 }
 
 pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
@@ -186,6 +193,8 @@ pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
         dt: r.f64("time step")?,
         f_max: r.f64("force bound")?,
         nu_t: read_reals(r, "eddy viscosities")?,
+        // A body takes at least its mass, inertia, pose, momenta and solver settings.
+        bodies: r.seq(8 * 20, "rigid bodies", decode_rigid)?,
     };
     same_length("fluid", s.fluid.len(), &[s.nu_t.len()])?;
     Ok(s)
@@ -237,6 +246,17 @@ mod tests {
     use super::*;
     use crate::io::binary::testing::{every_truncation_fails, round_trip};
 
+    /// A 2D body on a bearing, stepped once under a push so that its state is not a default.
+    fn body() -> crate::rigid::RigidSystem<2> {
+        use crate::rigid::{Inertia, RigidBody, RigidSystem, Support, Wrench};
+        let b = RigidBody::new(3.0, Inertia::planar(0.5), Vector::<2>::new(0.2, 0.7));
+        let bearing = Support::bearing("left", Vector::<2>::new(-0.1, -0.05), 0.65, 0.6);
+        let mut s = RigidSystem::new(b, vec![bearing]);
+        let push = Wrench::at(&Vector::<2>::new(0.0, 0.1), Vector::<2>::new(30.0, 5.0));
+        s.step(&push, &Vector::<2>::new(0.0, -9.81), 1e-3);
+        s
+    }
+
     fn sample() -> State<2> {
         let mut fluid = FluidSet::<2>::default();
         let mut walls = WallSet::<2>::default();
@@ -252,6 +272,7 @@ mod tests {
             walls.vel_div[i] = x * 0.5;
             walls.vel_visc[i] = x * 0.25;
             walls.wall_vel[i] = x * 0.125;
+            walls.wall_acc[i] = x * -0.0625;
             walls.side[i] = 3 * i as u32 + 1;
         }
         fluid.permute(&[4, 2, 0, 1, 3]);
@@ -263,6 +284,7 @@ mod tests {
             dt: 1.0e-3 / 3.0,
             f_max: 9.81,
             nu_t: vec![1e-300, 0.0, -0.0, 2.0, 3.0],
+            bodies: vec![body()],
         }
     }
 
@@ -285,7 +307,7 @@ mod tests {
         );
         assert_eq!(
             pin,
-            (3, 1174, 0xf551_d254_19b2_b269),
+            (4, 1577, 0x7176_34e2_0cf9_32d6),
             "layout changed: bump FORMAT_VERSION and update this pin"
         );
     }

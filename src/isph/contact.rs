@@ -16,6 +16,47 @@ use crate::particles::WallSet;
 use crate::Vector;
 use rayon::prelude::*;
 
+/// A fluid particle behind the face of a moving wall particle it lies over (within d₀/2 of
+/// its normal line, closer to it along n̂ than the surface, r·n̂ < d) has crossed the solid's
+/// surface between two wall particles (a moving body's face sweeping through the fluid
+/// lattice pushed it there; measured on the floating box, whose bottom let particles into its
+/// shell): it is put back d₀/2 in front of that face and loses its normal velocity into it,
+/// relative to the wall's. Fixed walls (and bodies at rest) are left to the isotropic contact
+/// alone, so their results are unchanged.
+fn behind_face<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    i: usize,
+    x: &mut Vector<D>,
+    u: &mut Vector<D>,
+) -> bool {
+    let nf = nb.n_fluid;
+    let half = 0.5 * par.d0;
+    for &j in nb.fluid.of(i) {
+        let j = j as usize;
+        if !nb.is_wall(j) {
+            continue;
+        }
+        let w = j - nf;
+        if walls.wall_vel[w] == Vector::<D>::zeros() {
+            continue;
+        }
+        let n = walls.normal[w];
+        let r = par.periodic.displacement(x, &walls.pos[w]);
+        let rn = r.dot(&n);
+        if rn < walls.dist[w] && (r - n * rn).norm() < half {
+            *x += n * (walls.dist[w] + half - rn);
+            let un = (*u - walls.wall_vel[w]).dot(&n);
+            if un < 0.0 {
+                *u -= n * un;
+            }
+            return true;
+        }
+    }
+    false
+}
+
 /// The closest distance between a fluid and a wall particle allowed, in units of d₀.
 pub const CONTACT_DISTANCE: f64 = 0.5;
 
@@ -54,6 +95,7 @@ pub fn apply<const D: usize>(
                 }
                 moved = true;
             }
+            moved |= behind_face(par, nb, walls, i, x, u);
             usize::from(moved)
         })
         .sum()

@@ -3,6 +3,7 @@
 
 mod contact;
 mod corrector;
+mod coupler;
 pub mod density;
 mod forces;
 mod health;
@@ -16,6 +17,7 @@ mod state;
 mod step;
 mod timestep;
 
+pub use coupler::Coupler;
 pub use density::density_and_surface;
 pub use forces::{moment, wall_forces, WallForce};
 pub use health::BlowUpError;

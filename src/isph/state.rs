@@ -1,6 +1,7 @@
 //! Everything that evolves: particle sets, time, step counter, Δt controller state.
 
 use crate::particles::{FluidSet, WallSet};
+use crate::rigid::RigidSystem;
 
 #[derive(Debug, Clone)]
 pub struct State<const D: usize> {
@@ -14,4 +15,7 @@ pub struct State<const D: usize> {
     pub f_max: f64,
     /// Eddy viscosity per fluid particle (zero without SPS).
     pub nu_t: Vec<f64>,
+    /// The rigid bodies moved by the fluid, in the order of the case's walls that have a
+    /// `body` (coupling::Coupling places their wall particles).
+    pub bodies: Vec<RigidSystem<D>>,
 }

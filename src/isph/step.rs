@@ -10,8 +10,8 @@
 
 use super::contact;
 use super::{
-    corrector, density, health, ppe, predictor, shifting, sps, timestep, BlowUpError, Neighborhood,
-    Params, State,
+    corrector, density, health, ppe, predictor, shifting, sps, timestep, BlowUpError, Coupler,
+    Neighborhood, Params, State, WallForce,
 };
 use crate::boundary;
 use crate::config::model::Turbulence;
@@ -42,7 +42,10 @@ impl std::ops::AddAssign for PhaseTimes {
 pub struct StepReport {
     pub dt: f64,
     pub alpha: f64,
+    /// BiCGSTAB iterations, summed over the coupling's sub-iterations.
     pub iterations: usize,
+    /// Pressure solves of the coupling's sub-iterations (0 without moving bodies).
+    pub sub_iterations: usize,
     pub residual: f64,
     pub converged: bool,
     /// Largest compression max(ρ*/ρ_ref − 1, 0) over the fluid particles.
@@ -61,7 +64,14 @@ fn elapsed(t: &mut Instant) -> f64 {
     s
 }
 
-pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepReport, BlowUpError> {
+/// One step; with a coupler, also the fluid's force on each of its bodies, evaluated with the
+/// step's neighbours, uⁿ and p^{n+1} (the load that drives the body over the step), after the
+/// sub-iterations that make the bodies' wall accelerations agree with it.
+pub fn step<const D: usize>(
+    par: &Params<D>,
+    st: &mut State<D>,
+    coupler: Option<&mut dyn Coupler<D>>,
+) -> Result<(StepReport, Vec<WallForce<D>>), BlowUpError> {
     let dt = st.dt;
     let nf = st.fluid.len();
     let mut times = PhaseTimes::default();
@@ -107,16 +117,49 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
         .chain(st.walls.p.iter())
         .copied()
         .collect();
-    let solve = bicgstab(
-        &a,
-        &rhs,
-        &mut p,
-        &SolveOptions {
-            tolerance: par.solver.tolerance,
-            max_iterations: par.solver.max_iterations,
-            preconditioner: par.solver.preconditioner,
-        },
-    );
+    let options = SolveOptions {
+        tolerance: par.solver.tolerance,
+        max_iterations: par.solver.max_iterations,
+        preconditioner: par.solver.preconditioner,
+    };
+    let mut rhs = rhs;
+    let mut solve = bicgstab(&a, &rhs, &mut p, &options);
+    let mut iterations = solve.iterations;
+    let mut loads = Vec::new();
+    let mut sub_iterations = 0;
+    if let Some(c) = coupler {
+        let points = c.load_points(&st.bodies);
+        loop {
+            sub_iterations += 1;
+            loads = points
+                .iter()
+                .map(|(solid, centre)| {
+                    super::wall_forces(
+                        par,
+                        &nb,
+                        &p,
+                        &st.fluid.vel,
+                        &st.walls,
+                        &st.nu_t,
+                        *solid,
+                        centre,
+                    )
+                })
+                .collect();
+            if c.relax(&st.bodies, &mut st.walls, &loads, dt) {
+                break;
+            }
+            // Only the wall rows' right-hand sides (the Neumann jumps) depend on a_w.
+            for (w, row) in boundary::pressure_rows(par, &nb, &st.walls)
+                .into_iter()
+                .enumerate()
+            {
+                rhs[nf + w] = row.1;
+            }
+            solve = bicgstab(&a, &rhs, &mut p, &options);
+            iterations += solve.iterations;
+        }
+    }
     times.solve += elapsed(&mut clock);
 
     // 4. Corrector and positions.
@@ -176,10 +219,11 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
                 .into(),
         });
     }
-    Ok(StepReport {
+    let report = StepReport {
         dt,
         alpha,
-        iterations: solve.iterations,
+        iterations,
+        sub_iterations,
         residual: solve.residual,
         converged: solve.converged,
         density_error,
@@ -187,5 +231,6 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
         dt_limit,
         wall_contacts,
         times,
-    })
+    };
+    Ok((report, loads))
 }

@@ -81,6 +81,9 @@ pub struct WallSet<const D: usize> {
     pub marker: Vec<Vector<D>>,
     /// Velocity of the solid itself at the particle (zero for fixed walls).
     pub wall_vel: Vec<Vector<D>>,
+    /// Acceleration of the solid at the particle over its last step (zero for fixed walls):
+    /// the Neumann condition of a moving wall is ∂p/∂n̂ = ρ₀ (f − a_w)·n̂.
+    pub wall_acc: Vec<Vector<D>>,
     /// Velocity seen by the viscous term: β-mirrored marker velocity (eq. 12).
     pub vel_visc: Vec<Vector<D>>,
     /// Velocity seen by the divergence in the PPE source: unmirrored marker velocity.
@@ -133,6 +136,7 @@ impl<const D: usize> WallSet<D> {
         self.dist.push(dist);
         self.marker.push(pos + normal * (2.0 * dist));
         self.wall_vel.push(Vector::<D>::zeros());
+        self.wall_acc.push(Vector::<D>::zeros());
         self.vel_visc.push(Vector::<D>::zeros());
         self.vel_div.push(Vector::<D>::zeros());
         self.p.push(0.0);

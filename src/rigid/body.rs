@@ -48,6 +48,16 @@ impl<const D: usize> Wrench<D> {
     }
 }
 
+/// The fluid's load on a body (moment about its centre of mass) as a wrench.
+impl<const D: usize> From<&crate::isph::WallForce<D>> for Wrench<D> {
+    fn from(load: &crate::isph::WallForce<D>) -> Self {
+        Wrench {
+            force: load.total(),
+            torque: Vector3::from(load.moment),
+        }
+    }
+}
+
 impl<const D: usize> AddAssign for Wrench<D> {
     fn add_assign(&mut self, other: Self) {
         self.force += other.force;

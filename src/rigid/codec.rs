@@ -165,6 +165,8 @@ pub fn encode_rigid<const D: usize>(w: &mut Writer, s: &RigidSystem<D>) {
                 baumgarte,
                 slop,
             },
+        acceleration,
+        angular_acceleration,
     } = s;
     encode_body(w, body);
     w.seq(supports, encode_support);
@@ -172,6 +174,8 @@ pub fn encode_rigid<const D: usize>(w: &mut Writer, s: &RigidSystem<D>) {
     w.f64(*tolerance);
     w.f64(*baumgarte);
     w.f64(*slop);
+    vector(w, acceleration);
+    vector(w, angular_acceleration);
 }
 
 pub fn decode_rigid<const D: usize>(r: &mut Reader) -> Read<RigidSystem<D>> {
@@ -185,6 +189,8 @@ pub fn decode_rigid<const D: usize>(r: &mut Reader) -> Read<RigidSystem<D>> {
             baumgarte: r.f64("Baumgarte factor")?,
             slop: r.f64("contact slop")?,
         },
+        acceleration: read_vector(r, "body acceleration")?,
+        angular_acceleration: read_vector(r, "body angular acceleration")?,
     })
 }
 

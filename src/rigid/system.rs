@@ -11,12 +11,17 @@ use super::body::{RigidBody, Wrench};
 use super::solver::{solve, SolveReport, SolverSettings};
 use super::supports::{Support, SupportKind};
 use crate::Vector;
+use nalgebra::Vector3;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct RigidSystem<const D: usize> {
     pub body: RigidBody<D>,
     pub supports: Vec<Support<D>>,
     pub settings: SolverSettings,
+    /// (V^{n+1} − Vⁿ)/Δt and (ω^{n+1} − ωⁿ)/Δt of the last step, supports included: the
+    /// starting guess of the next step's coupling sub-iterations.
+    pub acceleration: Vector<D>,
+    pub angular_acceleration: Vector3<f64>,
 }
 
 /// What a step did.
@@ -34,12 +39,15 @@ impl<const D: usize> RigidSystem<D> {
             body,
             supports,
             settings: SolverSettings::default(),
+            acceleration: Vector::zeros(),
+            angular_acceleration: Vector3::zeros(),
         }
     }
 
     /// Advances by `dt` under `external` (e.g. the fluid's wrench, constant over the step) and
     /// the weight m g.
     pub fn step(&mut self, external: &Wrench<D>, gravity: &Vector<D>, dt: f64) -> StepReport {
+        let (v0, w0) = (self.body.velocity, self.body.angular_velocity());
         let mut wrench = *external;
         wrench.force += gravity * self.body.mass;
         self.body.kick(&wrench, dt);
@@ -58,6 +66,8 @@ impl<const D: usize> RigidSystem<D> {
             }
         };
         self.body.drift(dt);
+        self.acceleration = (self.body.velocity - v0) / dt;
+        self.angular_acceleration = (self.body.angular_velocity() - w0) / dt;
         StepReport { solve, broke }
     }
 

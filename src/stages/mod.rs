@@ -3,6 +3,7 @@
 //! configuration and the code version) matches the one its last complete run recorded.
 //! This is the only code that knows the file names in outputs/.
 
+mod body_rows;
 pub mod handoff;
 pub(crate) mod outputs;
 pub mod post;

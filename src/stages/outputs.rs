@@ -2,6 +2,7 @@
 //! frame list it rewrites, and its counters. All of it goes into a checkpoint, so a resumed run
 //! writes exactly what an uninterrupted one would.
 
+use super::body_rows::{body_columns, body_row, has_bodies};
 use crate::config::model::{Case, GaugeKind};
 use crate::forces::BodyForce;
 use crate::io::binary::{Reader, Writer};
@@ -38,10 +39,12 @@ pub struct Outputs {
     pub solver: CsvTable,
     pub gauges: CsvTable,
     pub forces: CsvTable,
+    /// bodies.csv (stages::body_rows); written only when the case has moving bodies.
+    pub bodies: CsvTable,
     pub counters: Counters,
 }
 
-const SOLVER_COLUMNS: [&str; 14] = [
+const SOLVER_COLUMNS: [&str; 15] = [
     "t",
     "dt",
     "alpha",
@@ -52,6 +55,7 @@ const SOLVER_COLUMNS: [&str; 14] = [
     "u_max",
     "dt_limit",
     "wall_contacts",
+    "coupling_solves",
     "wall_neighbors",
     "wall_assembly",
     "wall_solve",
@@ -154,6 +158,7 @@ impl Outputs {
             solver: CsvTable::new(&SOLVER_COLUMNS),
             gauges: CsvTable::new(&gauge_columns(case)),
             forces: CsvTable::new(&force_columns(case)),
+            bodies: CsvTable::new(&body_columns(case)),
             counters: Counters {
                 frame: 0,
                 next_frame: 0.0,
@@ -167,12 +172,16 @@ impl Outputs {
         }
     }
 
-    fn files(&self, dir: &Path) -> [(PathBuf, &CsvTable); 3] {
-        [
+    fn files(&self, dir: &Path) -> Vec<(PathBuf, &CsvTable)> {
+        let mut files = vec![
             (dir.join("solver.csv"), &self.solver),
             (dir.join("gauges.csv"), &self.gauges),
             (dir.join("forces.csv"), &self.forces),
-        ]
+        ];
+        if self.bodies.header().len() > 1 {
+            files.push((dir.join("bodies.csv"), &self.bodies));
+        }
+        files
     }
 
     /// Rewrite the frame list and the tables (each atomically).
@@ -200,6 +209,7 @@ impl Outputs {
             rep.u_max,
             rep.dt_limit,
             rep.wall_contacts as f64,
+            rep.sub_iterations as f64,
             t.neighbors,
             t.assembly,
             t.solve,
@@ -216,6 +226,9 @@ impl Outputs {
         }
         self.gauges.push_row(&row);
         self.forces.push_row(&force_row(time, &sim.body_forces()));
+        if has_bodies(case) {
+            self.bodies.push_row(&body_row(case, sim));
+        }
         match case.output.probe_interval {
             // Every step.
             0.0 => self.counters.next_probe = time,
@@ -249,6 +262,7 @@ impl Outputs {
             solver,
             gauges,
             forces,
+            bodies,
             counters,
         } = self;
         let Counters {
@@ -262,7 +276,7 @@ impl Outputs {
             wall_seconds,
         } = counters;
         encode_pvd(w, pvd);
-        for t in [solver, gauges, forces] {
+        for t in [solver, gauges, forces, bodies] {
             encode_table(w, t);
         }
         w.u64(*frame);
@@ -282,6 +296,7 @@ impl Outputs {
         let solver = decode_table(r, fresh.solver.header(), "solver table")?;
         let gauges = decode_table(r, fresh.gauges.header(), "gauge table")?;
         let forces = decode_table(r, fresh.forces.header(), "force table")?;
+        let bodies = decode_table(r, fresh.bodies.header(), "body table")?;
         let counters = Counters {
             frame: r.u64("frame counter")?,
             next_frame: r.f64("next frame time")?,
@@ -304,6 +319,7 @@ impl Outputs {
             solver,
             gauges,
             forces,
+            bodies,
             counters,
         })
     }

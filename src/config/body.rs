@@ -1,0 +1,144 @@
+//! `walls[i].body`: a box or mesh made a rigid body moved by the fluid (issue 6), with its
+//! density, initial velocity and supports (bearings, side stoppers, anchors, the ground).
+
+use super::check::{name, real, real_or, vector, Checked, Issue, Range, Unit};
+use super::model::{self, BodySupportKind};
+use super::path::YamlPath;
+use super::raw;
+
+/// The body of wall `solid` at `path` (`walls[i].body`); only boxes and meshes can move.
+pub fn body(
+    raw: &raw::Body,
+    solid: &model::Solid,
+    path: &YamlPath,
+    dim: usize,
+) -> Checked<model::Body> {
+    let default_density = match solid {
+        model::Solid::Box { .. } => None,
+        model::Solid::Mesh(mesh) => Some(mesh.density),
+        _ => {
+            return Err(Issue::new(
+                path,
+                "expected a body on a box or mesh wall only: a tank or plane cannot move",
+            ))
+        }
+    };
+    let density_path = path.key("density");
+    let density = match (&raw.density, default_density) {
+        (Some(d), _) => real(d, &density_path, Range::POSITIVE, Unit::Density)?,
+        (None, Some(d)) => d,
+        (None, None) => {
+            return Err(Issue::new(
+                &density_path,
+                "expected the body's density in kg/m3 (a box has no default)",
+            ))
+        }
+    };
+    let velocity = match &raw.velocity {
+        Some(v) => vector(v, &path.key("velocity"), dim, Unit::Speed)?,
+        None => vec![0.0; dim],
+    };
+    let supports = raw
+        .supports
+        .iter()
+        .enumerate()
+        .map(|(k, s)| support(s, k, &path.key("supports").index(k), dim))
+        .collect::<Checked<Vec<_>>>()?;
+    let mut seen = std::collections::HashSet::new();
+    for (k, s) in supports.iter().enumerate() {
+        if !seen.insert(s.name.clone()) {
+            return Err(Issue::new(
+                &path.key("supports").index(k).key("name"),
+                format!(
+                    "expected a unique support name, got \"{}\" a second time",
+                    s.name
+                ),
+            ));
+        }
+    }
+    Ok(model::Body {
+        density,
+        velocity,
+        supports,
+    })
+}
+
+fn friction(num: &raw::Num, path: &YamlPath) -> Checked<f64> {
+    real(num, path, Range::NON_NEGATIVE, Unit::Plain)
+}
+
+fn support(
+    raw: &raw::BodySupport,
+    k: usize,
+    path: &YamlPath,
+    dim: usize,
+) -> Checked<model::BodySupport> {
+    let at = |v: &raw::Vector, p: &YamlPath| vector(v, &p.key("at"), dim, Unit::Metre);
+    let kind = match (&raw.bearing, &raw.stopper, &raw.anchor, &raw.ground) {
+        (Some(b), None, None, None) => {
+            let p = path.key("bearing");
+            BodySupportKind::Bearing {
+                at: at(&b.at, &p)?,
+                mu: friction(&b.mu, &p.key("mu"))?,
+                seat_half_length: b
+                    .seat_half_length
+                    .as_ref()
+                    .map(|s| real(s, &p.key("seat_half_length"), Range::POSITIVE, Unit::Metre))
+                    .transpose()?,
+            }
+        }
+        (None, Some(s), None, None) => {
+            let p = path.key("stopper");
+            let facing = real(&s.facing, &p.key("facing"), Range::ANY, Unit::Plain)?;
+            if facing != 1.0 && facing != -1.0 {
+                return Err(Issue::new(
+                    &p.key("facing"),
+                    format!(
+                        "expected 1 (the stopper pushes along +x) or -1 (along -x), got {facing}"
+                    ),
+                ));
+            }
+            BodySupportKind::Stopper {
+                at: at(&s.at, &p)?,
+                facing,
+                mu: real_or(
+                    s.mu.as_ref(),
+                    0.0,
+                    &p.key("mu"),
+                    Range::NON_NEGATIVE,
+                    Unit::Plain,
+                )?,
+            }
+        }
+        (None, None, Some(a), None) => {
+            let p = path.key("anchor");
+            BodySupportKind::Anchor {
+                at: at(&a.at, &p)?,
+                capacity: real(
+                    &a.capacity,
+                    &p.key("capacity"),
+                    Range::POSITIVE,
+                    Unit::Force,
+                )?,
+            }
+        }
+        (None, None, None, Some(g)) => {
+            let p = path.key("ground");
+            BodySupportKind::Ground {
+                height: real(&g.height, &p.key("height"), Range::ANY, Unit::Metre)?,
+                mu: friction(&g.mu, &p.key("mu"))?,
+            }
+        }
+        _ => {
+            return Err(Issue::new(
+                path,
+                "expected exactly one of: bearing, stopper, anchor, ground",
+            ))
+        }
+    };
+    let name = match &raw.name {
+        Some(given) => name(given, &path.key("name"))?,
+        None => format!("s{k}"),
+    };
+    Ok(model::BodySupport { name, kind })
+}

@@ -1,0 +1,132 @@
+//! Fluid–rigid coupling, force-based (issue 6; DESIGN §2, beyond the paper's passively moving
+//! solid of §5.1): each wall with a `body` is a Newton–Euler rigid body ([`crate::rigid`])
+//! advanced once per fluid step by the fluid's force on its wall particles (the symmetric
+//! pair forces of `isph::wall_forces`, with uⁿ and p^{n+1}), its weight and its supports'
+//! reactions. Its wall particles, their normals and their virtual markers keep their
+//! body-frame offsets from set-up (voxelised once, paper §3.1) and are placed at the new pose
+//! after each step, with the velocity of the body at the particle (the marker mirror of eq. 12
+//! is taken relative to it) and the acceleration of the step just done (the Neumann condition
+//! of a moving wall, ∂p/∂n̂ = ρ₀ (f − a_w)·n̂, in the next step's PPE).
+//!
+//! The coupling is explicit (staggered): the fluid step sees the body at rest relative to its
+//! last velocity, and the body sees the fluid's load of that step. ARCHITECTURE.md ("Moving
+//! bodies") gives its limit for light bodies, where the added mass exceeds the body's.
+
+mod build;
+mod mass;
+mod relax;
+
+pub use build::rigid_system;
+pub use mass::{body_mass, outline, BodyMass};
+pub use relax::Relaxation;
+
+use crate::config::model::Case;
+use crate::isph::WallForce;
+use crate::particles::WallSet;
+use crate::rigid::{Placement, RigidSystem, Wrench};
+use crate::Vector;
+
+/// A body's wall particles with their body-frame geometry.
+#[derive(Debug, Clone)]
+pub(crate) struct Link<const D: usize> {
+    pub(crate) solid: u16,
+    pub(crate) particles: Vec<usize>,
+    /// Body-frame offsets of the wall particle, its normal and its marker.
+    pub(crate) pos: Vec<Vector<D>>,
+    pub(crate) normal: Vec<Vector<D>>,
+    pub(crate) marker: Vec<Vector<D>>,
+}
+
+/// The moving bodies of a case; the rigid states themselves live in `State::bodies` (they are
+/// saved in checkpoints), this holds what set-up fixed.
+#[derive(Debug, Clone)]
+pub struct Coupling<const D: usize> {
+    pub(crate) links: Vec<Link<D>>,
+    pub(crate) gravity: Vector<D>,
+}
+
+impl<const D: usize> Coupling<D> {
+    /// The case's bodies at their initial pose, and the coupling that moves their walls.
+    pub fn new(case: &Case, walls: &mut WallSet<D>) -> (Self, Vec<RigidSystem<D>>) {
+        let mut links = Vec::new();
+        let mut systems = Vec::new();
+        for (solid, body) in case.bodies.iter().enumerate() {
+            let Some(body) = body else { continue };
+            let system = rigid_system::<D>(&case.walls[solid], body);
+            let x0 = system.body.position;
+            let particles: Vec<usize> = (0..walls.len())
+                .filter(|&k| walls.solid[k] as usize == solid)
+                .collect();
+            links.push(Link {
+                solid: solid as u16,
+                pos: particles.iter().map(|&k| walls.pos[k] - x0).collect(),
+                normal: particles.iter().map(|&k| walls.normal[k]).collect(),
+                marker: particles.iter().map(|&k| walls.marker[k] - x0).collect(),
+                particles,
+            });
+            systems.push(system);
+        }
+        let mut gravity = Vector::<D>::zeros();
+        gravity[D - 1] = -case.fluid.gravity;
+        let coupling = Coupling { links, gravity };
+        for (link, system) in coupling.links.iter().zip(&systems) {
+            place(link, system, walls, None);
+        }
+        (coupling, systems)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.links.is_empty()
+    }
+
+    /// (solid, centre of mass) of every body: where `isph::step` evaluates the loads.
+    pub fn load_points(&self, systems: &[RigidSystem<D>]) -> Vec<(u16, Vector<D>)> {
+        self.links
+            .iter()
+            .zip(systems)
+            .map(|(l, s)| (l.solid, s.body.position))
+            .collect()
+    }
+
+    /// The solid index of each body, in order.
+    pub fn solids(&self) -> impl Iterator<Item = u16> + '_ {
+        self.links.iter().map(|l| l.solid)
+    }
+
+    /// Advances every body by `dt` under the fluid's `loads` (moments about its centre of
+    /// mass), its weight and its supports, and places its walls at the new pose.
+    pub fn advance(
+        &self,
+        systems: &mut [RigidSystem<D>],
+        walls: &mut WallSet<D>,
+        loads: &[WallForce<D>],
+        dt: f64,
+    ) {
+        for ((link, system), load) in self.links.iter().zip(systems.iter_mut()).zip(loads) {
+            system.step(&Wrench::from(load), &self.gravity, dt);
+            place(link, system, walls, Some(dt));
+        }
+    }
+}
+
+/// Puts a body's wall particles, normals and markers at its pose, with its point velocities;
+/// with `dt`, the accelerations (v^{n+1} − vⁿ)/Δt of the step just done.
+fn place<const D: usize>(
+    link: &Link<D>,
+    system: &RigidSystem<D>,
+    walls: &mut WallSet<D>,
+    dt: Option<f64>,
+) {
+    let pose = Placement::of(&system.body);
+    for (k, &w) in link.particles.iter().enumerate() {
+        walls.pos[w] = pose.world_point(&link.pos[k]);
+        walls.normal[w] = pose.rotation * link.normal[k];
+        walls.marker[w] = pose.world_point(&link.marker[k]);
+        let v = pose.point_velocity(&link.pos[k]);
+        walls.wall_acc[w] = match dt {
+            Some(dt) => (v - walls.wall_vel[w]) / dt,
+            None => Vector::<D>::zeros(),
+        };
+        walls.wall_vel[w] = v;
+    }
+}

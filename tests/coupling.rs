@@ -1,0 +1,41 @@
+//! The force-based fluid–rigid coupling (issue 6) at rest: loads, body and supports in one
+//! chain, without the moving-wall noise (ARCHITECTURE.md, "Moving bodies", says what a moving
+//! body still lacks).
+
+mod common;
+
+use washout::simulation::Simulation;
+
+/// A buoyant box held under water by two anchors: together they carry the net buoyancy
+/// (ρ_w − ρ_s) g V within 1 % (the still submerged box of tests/forces.rs gets its buoyancy to
+/// 0.3 %; the rest is the anchor's share of the pair-force noise), and the box stays within
+/// 10⁻⁶ m of where it started (the anchor's drift correction, rigid/solver.rs, at rest).
+#[test]
+fn anchored_buoyant_box_loads_its_anchor_with_the_net_buoyancy() {
+    let case = common::case("anchored_box_2d.yaml", &[]);
+    let mut sim = Simulation::<2>::new(&case).unwrap();
+    let x0 = sim.state.bodies[0].body.position;
+    let net = (case.fluid.density - 500.0) * case.fluid.gravity * 0.4 * 0.2;
+    for _ in 0..200 {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+    }
+    let s = &sim.state.bodies[0];
+    let anchor = s.supports[0].force + s.supports[1].force;
+    eprintln!(
+        "t {:.3}: anchor {:?} / net buoyancy {net:.2}, fluid {:?}, moved {:.2e} m",
+        sim.state.time,
+        anchor.as_slice(),
+        sim.loads[0].total().as_slice(),
+        (s.body.position - x0).norm()
+    );
+    assert!(
+        (-anchor[1] / net - 1.0).abs() < 0.01,
+        "anchor {anchor:?} vs {net}"
+    );
+    assert!(anchor[0].abs() < 0.01 * net, "anchor {anchor:?}");
+    assert!((s.body.position - x0).norm() < 1e-6);
+    assert!(s.supports.iter().all(|a| !a.broken));
+    // Equal anchors share equally (rigid/solver.rs: the minimum-norm split).
+    let share = s.supports[0].force[1] / s.supports[1].force[1];
+    assert!((share - 1.0).abs() < 0.01, "left/right {share}");
+}
