@@ -149,14 +149,25 @@ pub fn step<const D: usize>(
             if c.relax(&st.bodies, &mut st.walls, &loads, dt) {
                 break;
             }
-            // Only the wall rows' right-hand sides (the Neumann jumps) depend on a_w.
+            // Only the wall rows' right-hand sides (the Neumann jumps) depend on a_w. The
+            // change of pressure is solved for on its own, A δp = δb, so that the solver's
+            // relative tolerance applies to the change: a small change of a_w, relative to the
+            // whole right-hand side, is below the tolerance of a warm-started full solve,
+            // which returned the old pressure unchanged (a body turning on one anchor then
+            // felt no rotational added mass at all).
+            let mut delta = vec![0.0; rhs.len()];
             for (w, row) in boundary::pressure_rows(par, &nb, &st.walls)
                 .into_iter()
                 .enumerate()
             {
+                delta[nf + w] = row.1 - rhs[nf + w];
                 rhs[nf + w] = row.1;
             }
-            solve = bicgstab(&a, &rhs, &mut p, &options);
+            let mut dp = vec![0.0; rhs.len()];
+            solve = bicgstab(&a, &delta, &mut dp, &options);
+            for (p, d) in p.iter_mut().zip(&dp) {
+                *p += d;
+            }
             iterations += solve.iterations;
         }
     }
