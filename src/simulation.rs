@@ -59,6 +59,7 @@ impl<const D: usize> Simulation<D> {
         crate::boundary::update_velocities(&par, &nb, &mut walls, &fluid.vel);
         let (rho0, _) = isph::density_and_surface(&par, &nb, &walls);
         fluid.rho = rho0;
+        let flow = scenario::flow::Flow::start(&fluid.id);
         let state = State {
             fluid,
             walls,
@@ -67,6 +68,7 @@ impl<const D: usize> Simulation<D> {
             dt: isph::initial_dt(&par, u0),
             f_max: par.accel.norm(),
             nu_t: vec![0.0; nf],
+            flow,
         };
         let solids = Solids::from_config(&case.walls);
         Simulation {
@@ -84,7 +86,9 @@ impl<const D: usize> Simulation<D> {
             let order = neighbors::cell_order(&self.state.fluid.pos, self.par.radius);
             self.state.fluid.permute(&order);
         }
-        isph::step(&self.par, &mut self.state)
+        let rep = isph::step(&self.par, &mut self.state)?;
+        scenario::flow::exchange(&self.par, &mut self.state, rep.dt);
+        Ok(rep)
     }
 
     pub fn neighborhood(&self) -> Neighborhood<D> {

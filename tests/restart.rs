@@ -17,33 +17,73 @@ use std::process::{Child, Command, Output, Stdio};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
+/// A case and its `--set`s for a restart test.
+struct Scene {
+    case: &'static str,
+    sets: &'static [&'static str],
+}
+
 /// A 2D dam break of 800 particles to t = 0.6 s (~130 steps, ~2.5 s on one thread), a frame
 /// every 0.02 s, a checkpoint every 0.05 s.
-const SETS: [&str; 8] = [
-    "--set",
-    "resolution.d0=0.05",
-    "--set",
-    "simulate.end_time=0.6",
-    "--set",
-    "simulate.checkpoint.every_time=0.05",
-    "--set",
-    "output.frame_interval=0.02",
-];
+const DAM: Scene = Scene {
+    case: "dam_break_2d",
+    sets: &[
+        "--set",
+        "resolution.d0=0.05",
+        "--set",
+        "simulate.end_time=0.6",
+        "--set",
+        "simulate.checkpoint.every_time=0.05",
+        "--set",
+        "output.frame_interval=0.02",
+    ],
+};
+
+/// The inflow channel (issue #6) to t = 1.5 s (~450 steps, ~3 s on one thread): particles are
+/// made and deleted across every checkpoint (every 0.1 s), frames every 0.02 s.
+const INFLOW: Scene = Scene {
+    case: "inflow_channel_2d",
+    sets: &[
+        "--set",
+        "simulate.end_time=1.5",
+        "--set",
+        "simulate.checkpoint.every_time=0.1",
+        "--set",
+        "output.frame_interval=0.02",
+    ],
+};
+
+const SETS: &[&str] = DAM.sets;
+
+impl Scene {
+    fn file(&self) -> String {
+        let file = format!("cases/{}.yaml", self.case);
+        root().join(file).display().to_string()
+    }
+
+    fn command(&self, cwd: &Path, out: &str, extra: &[&str]) -> Command {
+        let mut c = Command::new(exe());
+        c.current_dir(cwd)
+            .args(["-q", "simulate", &self.file(), "--out", out])
+            .args(self.sets)
+            .args(extra);
+        if !extra.contains(&"--threads") {
+            c.args(["--threads", "1"]);
+        }
+        c
+    }
+
+    fn stage(&self, base: &Path, out: &str) -> PathBuf {
+        base.join(out).join(self.case).join("simulate")
+    }
+}
 
 fn case() -> String {
-    root().join("cases/dam_break_2d.yaml").display().to_string()
+    DAM.file()
 }
 
 fn command(cwd: &Path, out: &str, extra: &[&str]) -> Command {
-    let mut c = Command::new(exe());
-    c.current_dir(cwd)
-        .args(["-q", "simulate", &case(), "--out", out])
-        .args(SETS)
-        .args(extra);
-    if !extra.contains(&"--threads") {
-        c.args(["--threads", "1"]);
-    }
-    c
+    DAM.command(cwd, out, extra)
 }
 
 fn describe(o: &Output) -> String {
@@ -62,17 +102,19 @@ fn run_ok(mut c: Command) -> Output {
 }
 
 fn stage(base: &Path, out: &str) -> PathBuf {
-    base.join(out).join("dam_break_2d/simulate")
+    DAM.stage(base, out)
 }
 
-/// The uninterrupted run, made once for all tests of this file.
+/// The uninterrupted dam break, made once for all tests of this file.
 fn reference() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let dir = temp_dir("restart-reference");
-        run_ok(command(&dir, "a", &[]));
-        stage(&dir, "a")
-    })
+    DIR.get_or_init(|| uninterrupted(&DAM, "restart-reference"))
+}
+
+fn uninterrupted(scene: &Scene, tag: &str) -> PathBuf {
+    let dir = temp_dir(tag);
+    run_ok(scene.command(&dir, "a", &[]));
+    scene.stage(&dir, "a")
 }
 
 fn frames(dir: &Path) -> usize {
@@ -89,8 +131,13 @@ fn frames(dir: &Path) -> usize {
 /// Start a run and return it once a checkpoint exists and two more frames were written after
 /// it, so that the kill leaves frames and rows to roll back.
 fn start_and_wait(cwd: &Path, out: &str, extra: &[&str]) -> Child {
-    let dir = stage(cwd, out);
-    let mut child = command(cwd, out, extra)
+    start_scene_and_wait(&DAM, cwd, out, extra)
+}
+
+fn start_scene_and_wait(scene: &Scene, cwd: &Path, out: &str, extra: &[&str]) -> Child {
+    let dir = scene.stage(cwd, out);
+    let mut child = scene
+        .command(cwd, out, extra)
         .stderr(Stdio::piped())
         .spawn()
         .expect("cannot start washout");
@@ -123,9 +170,13 @@ fn compared_files(dir: &Path) -> Vec<String> {
     names
 }
 
-/// Every output of `b` is the one of the uninterrupted run.
+/// Every output of `b` is the one of the uninterrupted dam break.
 fn assert_same_outputs(b: &Path) {
-    let a = reference();
+    assert_same_as(reference(), b);
+}
+
+/// Every output of `b` is the one of the uninterrupted run in `a`.
+fn assert_same_as(a: &Path, b: &Path) {
     let names = compared_files(a);
     assert!(names.len() > 20, "{names:?}");
     assert_eq!(names, compared_files(b), "different sets of files");
@@ -159,6 +210,32 @@ fn sigkill_then_resume_is_bitwise_identical() {
     let o = run_ok(command(&dir, "b", &["--resume"]));
     assert!(o.stdout.is_empty(), "-q prints nothing: {}", describe(&o));
     assert_same_outputs(&b);
+}
+
+/// Inflow and outflow across a checkpoint: the buffer's travelled distance, the counters and
+/// the next particle id are restored, so the killed and resumed run makes and deletes the same
+/// particles with the same ids, and flow.csv matches too.
+#[test]
+fn inflow_run_killed_and_resumed_is_bitwise_identical() {
+    let a = uninterrupted(&INFLOW, "restart-inflow-reference");
+    let flow = fs::read_to_string(a.join("flow.csv")).unwrap();
+    let last: Vec<f64> = flow
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(
+        last[2] > 0.0 && last[3] > 0.0,
+        "no particle made or deleted: {flow}"
+    );
+    let dir = temp_dir("restart-inflow");
+    let mut child = start_scene_and_wait(&INFLOW, &dir, "b", &[]);
+    child.kill().unwrap();
+    child.wait().unwrap();
+    run_ok(INFLOW.command(&dir, "b", &["--resume"]));
+    assert_same_as(&a, &INFLOW.stage(&dir, "b"));
 }
 
 #[test]

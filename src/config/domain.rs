@@ -94,22 +94,39 @@ fn bounding_box(dim: usize, fluid: &model::Fluid, walls: &[model::Solid]) -> (Ve
     (lo, hi)
 }
 
-fn regions_inside(fluid: &model::Fluid, min: &[f64], max: &[f64]) -> Checked<()> {
-    let axes = if min.len() == 2 {
-        ["x", "z", ""]
+/// The names of a case's axes (2D: x, z).
+pub fn axes(dim: usize) -> &'static [&'static str] {
+    if dim == 2 {
+        &["x", "z"]
     } else {
-        ["x", "y", "z"]
-    };
+        &["x", "y", "z"]
+    }
+}
+
+/// The first bound of the box [lo, hi] outside the domain [min, max]: (`min` or `max`, axis,
+/// value).
+pub fn outside(
+    lo: &[f64],
+    hi: &[f64],
+    min: &[f64],
+    max: &[f64],
+) -> Option<(&'static str, usize, f64)> {
+    (0..min.len()).find_map(|k| {
+        if lo[k] < min[k] {
+            Some(("min", k, lo[k]))
+        } else if hi[k] > max[k] {
+            Some(("max", k, hi[k]))
+        } else {
+            None
+        }
+    })
+}
+
+fn regions_inside(fluid: &model::Fluid, min: &[f64], max: &[f64]) -> Checked<()> {
+    let axes = axes(min.len());
     for (i, region) in fluid.regions.iter().enumerate() {
         let path = YamlPath::root().key("fluid").key("regions").index(i);
-        for k in 0..min.len() {
-            let (key, value) = if region.min[k] < min[k] {
-                ("min", region.min[k])
-            } else if region.max[k] > max[k] {
-                ("max", region.max[k])
-            } else {
-                continue;
-            };
+        if let Some((key, k, value)) = outside(&region.min, &region.max, min, max) {
             let (at, what, got) = match &region.mesh {
                 None => (path.key(key).index(k), "region", format!("{value}")),
                 Some(_) => (

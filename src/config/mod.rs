@@ -10,6 +10,7 @@ mod domain;
 mod error;
 mod mesh;
 pub mod model;
+mod open;
 mod overrides;
 mod path;
 mod post;

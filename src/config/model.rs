@@ -42,6 +42,28 @@ pub struct Case {
     pub output: Output,
     /// The post and report stages' settings; `None` without a `post:` section.
     pub post: Option<Post>,
+    /// The inflow buffer (`inflow:`); `None`: no water enters.
+    pub inflow: Option<Inflow>,
+    /// The outflow plane (`outflow:`); `None`: no water leaves.
+    pub outflow: Option<Outflow>,
+}
+
+/// The inflow buffer (scenario::inflow): the box [min, max] (its lower z the bed), in which the
+/// water up to `depth` above the bed moves at `velocity` along +x and new layers are made.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inflow {
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+    /// h_in [m], at most the box's height.
+    pub depth: f64,
+    /// U [m/s] along +x, > 0.
+    pub velocity: f64,
+}
+
+/// The outflow plane (scenario::outflow): fluid particles with x > `x` are deleted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outflow {
+    pub x: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]

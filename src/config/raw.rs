@@ -74,6 +74,26 @@ pub struct Case {
     pub simulate: Simulate,
     pub output: Option<Output>,
     pub post: Option<Post>,
+    pub inflow: Option<Inflow>,
+    pub outflow: Option<Outflow>,
+}
+
+/// The inflow buffer (`inflow:`): a box whose water moves at `velocity` along +x, `depth` deep
+/// above the box's lower z.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Inflow {
+    pub min: Vector,
+    pub max: Vector,
+    pub depth: Num,
+    pub velocity: Num,
+}
+
+/// The outflow plane (`outflow:`): fluid particles beyond `x` are deleted.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Outflow {
+    pub x: Num,
 }
 
 #[derive(Debug, Deserialize)]

@@ -71,6 +71,17 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         .as_ref()
         .map(|p| super::post::post(p, &root.key("post"), dimension, &output))
         .transpose()?;
+    let inflow = raw
+        .inflow
+        .as_ref()
+        .map(|r| super::open::inflow(r, &root.key("inflow"), dimension, &domain))
+        .transpose()?;
+    let h = resolution.h_over_d0 * resolution.d0;
+    let outflow = raw
+        .outflow
+        .as_ref()
+        .map(|r| super::open::outflow(r, &root.key("outflow"), &domain, inflow.as_ref(), h))
+        .transpose()?;
     Ok(model::Case {
         path: file.to_path_buf(),
         name: name(&raw.case, &root.key("case"))?,
@@ -84,6 +95,8 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         simulate,
         output,
         post,
+        inflow,
+        outflow,
     })
 }
 

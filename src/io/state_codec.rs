@@ -6,6 +6,7 @@ use super::binary::{Reader, Writer};
 use super::{CsvTable, PvdCollection};
 use crate::isph::State;
 use crate::particles::{FluidSet, WallSet};
+use crate::scenario::flow::Flow;
 use crate::Vector;
 
 type Read<T> = Result<T, String>;
@@ -167,6 +168,7 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
         dt,
         f_max,
         nu_t,
+        flow,
     } = s;
     encode_fluid(w, fluid);
     encode_walls(w, walls);
@@ -175,6 +177,29 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
     w.f64(*dt);
     w.f64(*f_max);
     reals(w, nu_t);
+    encode_flow(w, flow);
+}
+
+fn encode_flow(w: &mut Writer, f: &Flow) {
+    let Flow {
+        travelled,
+        created,
+        deleted,
+        next_id,
+    } = f;
+    w.f64(*travelled);
+    w.u64(*created);
+    w.u64(*deleted);
+    w.u32(*next_id);
+}
+
+fn decode_flow(r: &mut Reader) -> Read<Flow> {
+    Ok(Flow {
+        travelled: r.f64("inflow travelled distance")?,
+        created: r.u64("created particle count")?,
+        deleted: r.u64("deleted particle count")?,
+        next_id: r.u32("next particle id")?,
+    })
 }
 
 pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
@@ -186,8 +211,17 @@ pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
         dt: r.f64("time step")?,
         f_max: r.f64("force bound")?,
         nu_t: read_reals(r, "eddy viscosities")?,
+        flow: decode_flow(r)?,
     };
     same_length("fluid", s.fluid.len(), &[s.nu_t.len()])?;
+    if let Some(&top) = s.fluid.id.iter().max() {
+        if top >= s.flow.next_id {
+            return Err(format!(
+                "next particle id {} is not above the largest id {top}",
+                s.flow.next_id
+            ));
+        }
+    }
     Ok(s)
 }
 
@@ -263,6 +297,12 @@ mod tests {
             dt: 1.0e-3 / 3.0,
             f_max: 9.81,
             nu_t: vec![1e-300, 0.0, -0.0, 2.0, 3.0],
+            flow: Flow {
+                travelled: 0.1 / 3.0,
+                created: 12,
+                deleted: 7,
+                next_id: 5,
+            },
         }
     }
 
@@ -285,7 +325,7 @@ mod tests {
         );
         assert_eq!(
             pin,
-            (3, 1174, 0xf551_d254_19b2_b269),
+            (4, 1202, 0x5b61_9162_f708_ed51),
             "layout changed: bump FORMAT_VERSION and update this pin"
         );
     }

@@ -63,6 +63,10 @@ pub struct Params<const D: usize> {
     pub bear_hold: f64,
     /// κ of the symmetric pressure pairs on a flat lattice face (isph::forces).
     pub face_flux: f64,
+    /// The inflow buffer (`inflow:`), if the case has one.
+    pub inflow: Option<crate::scenario::inflow::Buffer<D>>,
+    /// x of the outflow plane (`outflow:`), if the case has one.
+    pub outflow: Option<f64>,
 }
 
 /// Σ_lattice W(|x_k|) over a full lattice of spacing d0 around a lattice point.
@@ -140,6 +144,13 @@ impl<const D: usize> Params<D> {
             gradient: GradientForm::Corrected,
             bear_hold: 0.5 * accel.norm(),
             face_flux: 1.0,
+            inflow: crate::scenario::inflow::Buffer::from_case(
+                case,
+                &crate::scenario::lattice::<D>(case),
+                rho0,
+                -accel[D - 1],
+            ),
+            outflow: case.outflow.map(|o| o.x),
         };
         par.face_flux = super::forces::lattice_face_flux(&par);
         par

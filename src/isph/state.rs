@@ -1,6 +1,7 @@
 //! Everything that evolves: particle sets, time, step counter, Δt controller state.
 
 use crate::particles::{FluidSet, WallSet};
+use crate::scenario::flow::Flow;
 
 #[derive(Debug, Clone)]
 pub struct State<const D: usize> {
@@ -14,4 +15,6 @@ pub struct State<const D: usize> {
     pub f_max: f64,
     /// Eddy viscosity per fluid particle (zero without SPS).
     pub nu_t: Vec<f64>,
+    /// The open boundaries' counters (scenario::flow).
+    pub flow: Flow,
 }

@@ -75,7 +75,10 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
         Turbulence::Sps => sps::eddy_viscosity(par, &nb, &st.fluid.vel, &st.walls),
         Turbulence::None => vec![0.0; nf],
     };
-    let (u_star, f_max) = predictor::predict(par, &nb, &st.fluid.vel, &st.walls, &st.nu_t, dt);
+    let (mut u_star, f_max) = predictor::predict(par, &nb, &st.fluid.vel, &st.walls, &st.nu_t, dt);
+    if let Some(buffer) = &par.inflow {
+        buffer.impose(&st.fluid.pos, &par.accel, dt, &mut u_star);
+    }
 
     // 2. Density and free surface at rⁿ (the density term of eq. 4 corrects accumulated
     // compression; see ARCHITECTURE.md for why not at r* = rⁿ + Δt u*).
@@ -140,6 +143,9 @@ pub fn step<const D: usize>(par: &Params<D>, st: &mut State<D>) -> Result<StepRe
     }
     let mut u_new = u_new;
     let wall_contacts = contact::apply(par, &nb, &st.walls, &mut pos_new, &mut u_new);
+    if let Some(buffer) = &par.inflow {
+        buffer.carry(&st.fluid.pos, dt, &mut pos_new, &mut u_new);
+    }
     for x in pos_new.iter_mut() {
         *x = par.periodic.wrap(x);
     }

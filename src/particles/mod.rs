@@ -27,12 +27,27 @@ impl<const D: usize> FluidSet<D> {
     }
 
     pub fn push(&mut self, pos: Vector<D>, vel: Vector<D>, rho: f64) {
-        self.id.push(self.pos.len() as u32);
+        self.spawn(self.pos.len() as u32, pos, vel, 0.0, rho);
+    }
+
+    /// A particle made during a run (the inflow buffer), with its id and pressure.
+    pub fn spawn(&mut self, id: u32, pos: Vector<D>, vel: Vector<D>, p: f64, rho: f64) {
+        self.id.push(id);
         self.pos.push(pos);
         self.vel.push(vel);
-        self.p.push(0.0);
+        self.p.push(p);
         self.rho.push(rho);
         self.free_surface.push(false);
+    }
+
+    /// Keep the particles whose `keep` is true, in order (the outflow's deletion).
+    pub fn retain(&mut self, keep: &[bool]) {
+        retain(&mut self.id, keep);
+        retain(&mut self.pos, keep);
+        retain(&mut self.vel, keep);
+        retain(&mut self.p, keep);
+        retain(&mut self.rho, keep);
+        retain(&mut self.free_surface, keep);
     }
 
     /// Largest particle speed (0 for an empty set).
@@ -66,6 +81,12 @@ impl<const D: usize> FluidSet<D> {
             ],
         }
     }
+}
+
+/// Keep the entries of a per-particle field whose `keep` is true, in order.
+pub fn retain<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
+    let mut k = keep.iter();
+    v.retain(|_| *k.next().unwrap_or(&false));
 }
 
 /// Wall particles of fixed solids (and, later, of moving bodies in their current pose).

@@ -4,6 +4,10 @@
 //! grid-like structure with equally spaced in a solid boundary"), as many layers as the kernel
 //! support needs, each with its distance, normal and virtual marker.
 
+pub mod flow;
+pub mod inflow;
+pub mod outflow;
+
 use crate::config::model::Case;
 use crate::geometry::{Shape, Solids};
 use crate::particles::{FluidSet, WallSet};
@@ -103,6 +107,10 @@ pub fn build<const D: usize>(
             fluid.push(x, vel, case.fluid.density);
         }
     }
+    // Only the geometry of the buffer is used here; its pressure scale comes with Params.
+    if let Some(buffer) = inflow::Buffer::<D>::from_case(case, &lattice, 0.0, 0.0) {
+        fill_buffer(&buffer, &lattice, &solids, &mut seen, &mut fluid, case).map_err(err)?;
+    }
     if fluid.is_empty() {
         return Err(err("fluid.regions: no fluid particle lies in the regions clear of the walls; check the region boxes against resolution.d0".into()));
     }
@@ -119,4 +127,38 @@ pub fn build<const D: usize>(
     report.fluid = fluid.len();
     report.walls = walls.len();
     Ok((fluid, walls, report))
+}
+
+/// The inflow buffer's water (up to its depth, at the imposed velocity) where the regions left
+/// none; the buffer's cross-section must be whole lattice rows so that it delivers U h_in.
+fn fill_buffer<const D: usize>(
+    buffer: &inflow::Buffer<D>,
+    lattice: &Lattice<D>,
+    solids: &Solids<D>,
+    seen: &mut HashSet<[i64; 3]>,
+    fluid: &mut FluidSet<D>,
+    case: &Case,
+) -> Result<(), String> {
+    let d0 = case.resolution.d0;
+    if (buffer.section - buffer.expected_section).abs() > 1e-6 * buffer.expected_section {
+        return Err(format!(
+            "inflow: the buffer's cross-section holds {} lattice points ({} of water), not the \
+             depth{} ({}): put inflow.min, the depth{} on the particle lattice of \
+             resolution.d0 = {d0} (origin {:?}, the first region's lower corner)",
+            buffer.layer.len(),
+            buffer.section,
+            if D == 3 { " × width" } else { "" },
+            buffer.expected_section,
+            if D == 3 { " and the y extent" } else { "" },
+            lattice.origin.as_slice()
+        ));
+    }
+    for idx in &buffer.fill {
+        let x = lattice.point(idx);
+        if solids.distance(&x).is_some_and(|(s, _, _)| s < 0.0) || !seen.insert(*idx) {
+            continue;
+        }
+        fluid.push(x, buffer.velocity, case.fluid.density);
+    }
+    Ok(())
 }

@@ -38,6 +38,8 @@ pub struct Outputs {
     pub solver: CsvTable,
     pub gauges: CsvTable,
     pub forces: CsvTable,
+    /// flow.csv (scenario::flow), only for a case with an inflow or an outflow.
+    pub flow: Option<CsvTable>,
     pub counters: Counters,
 }
 
@@ -154,6 +156,8 @@ impl Outputs {
             solver: CsvTable::new(&SOLVER_COLUMNS),
             gauges: CsvTable::new(&gauge_columns(case)),
             forces: CsvTable::new(&force_columns(case)),
+            flow: (case.inflow.is_some() || case.outflow.is_some())
+                .then(|| CsvTable::new(&crate::scenario::flow::COLUMNS)),
             counters: Counters {
                 frame: 0,
                 next_frame: 0.0,
@@ -167,12 +171,14 @@ impl Outputs {
         }
     }
 
-    fn files(&self, dir: &Path) -> [(PathBuf, &CsvTable); 3] {
-        [
+    fn files(&self, dir: &Path) -> Vec<(PathBuf, &CsvTable)> {
+        let mut files = vec![
             (dir.join("solver.csv"), &self.solver),
             (dir.join("gauges.csv"), &self.gauges),
             (dir.join("forces.csv"), &self.forces),
-        ]
+        ];
+        files.extend(self.flow.iter().map(|t| (dir.join("flow.csv"), t)));
+        files
     }
 
     /// Rewrite the frame list and the tables (each atomically).
@@ -216,6 +222,9 @@ impl Outputs {
         }
         self.gauges.push_row(&row);
         self.forces.push_row(&force_row(time, &sim.body_forces()));
+        if let Some(flow) = &mut self.flow {
+            flow.push_row(&crate::scenario::flow::row(&sim.par, &sim.state));
+        }
         match case.output.probe_interval {
             // Every step.
             0.0 => self.counters.next_probe = time,
@@ -249,6 +258,7 @@ impl Outputs {
             solver,
             gauges,
             forces,
+            flow,
             counters,
         } = self;
         let Counters {
@@ -263,6 +273,10 @@ impl Outputs {
         } = counters;
         encode_pvd(w, pvd);
         for t in [solver, gauges, forces] {
+            encode_table(w, t);
+        }
+        w.bool(flow.is_some());
+        if let Some(t) = flow {
             encode_table(w, t);
         }
         w.u64(*frame);
@@ -282,6 +296,13 @@ impl Outputs {
         let solver = decode_table(r, fresh.solver.header(), "solver table")?;
         let gauges = decode_table(r, fresh.gauges.header(), "gauge table")?;
         let forces = decode_table(r, fresh.forces.header(), "force table")?;
+        let has_flow = r.bool("flow table flag")?;
+        let flow = match (&fresh.flow, has_flow) {
+            (Some(t), true) => Some(decode_table(r, t.header(), "flow table")?),
+            (None, false) => None,
+            (Some(_), false) => return Err("no flow table, this case writes one".into()),
+            (None, true) => return Err("a flow table, this case writes none".into()),
+        };
         let counters = Counters {
             frame: r.u64("frame counter")?,
             next_frame: r.f64("next frame time")?,
@@ -304,6 +325,7 @@ impl Outputs {
             solver,
             gauges,
             forces,
+            flow,
             counters,
         })
     }

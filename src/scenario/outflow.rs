@@ -1,0 +1,11 @@
+//! The outflow plane (issue #6): the downstream boundary of a case. Fluid particles that have
+//! crossed x = `outflow.x` at the end of a step are deleted, the volume they carry counted by
+//! `scenario::flow`. What lies beyond the plane is no water, so the plane acts as a free
+//! overfall (zero pressure on the water's downstream face) and nothing reflects from it.
+
+use crate::Vector;
+
+/// Which fluid particles stay: those at or upstream of the plane x = `plane`.
+pub fn keep<const D: usize>(pos: &[Vector<D>], plane: f64) -> Vec<bool> {
+    pos.iter().map(|x| x[0] <= plane).collect()
+}
