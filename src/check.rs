@@ -59,5 +59,16 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
             "\n  warning: only {column:.0} particles over the water depth; below 10 the pressure field is poorly resolved"
         ));
     }
+    if let Some(buffer) = &par.inflow {
+        let per_second = buffer.layer.len() as f64 * buffer.velocity[0] / par.d0;
+        out.push_str(&format!(
+            "\n  inflow: {} particles a layer, {per_second:.0} made per second (about {:.0} to t = {} s), discharge {:.4e} m{}/s",
+            buffer.layer.len(),
+            per_second * case.simulate.end_time,
+            case.simulate.end_time,
+            buffer.section * buffer.velocity[0],
+            if D == 2 { "²" } else { "³" },
+        ));
+    }
     Ok(out)
 }

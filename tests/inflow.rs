@@ -157,3 +157,38 @@ fn overrides_set_the_inflow_and_the_outflow() {
     assert_eq!((inflow.velocity, inflow.depth), (1.0, 0.2));
     assert_eq!(case.outflow.map(|o| o.x), Some(1.3));
 }
+
+/// `washout check` tells what the inflow adds: particles per layer and per second, discharge.
+#[test]
+fn check_counts_the_particles_the_inflow_makes() {
+    let case = common::case("inflow_channel_2d.yaml", &[]);
+    let text = washout::check::describe::<2>(&case).unwrap();
+    assert!(
+        text.contains("inflow: 10 particles a layer, 250 made per second (about 1500 to t = 6 s), discharge 1.0000e-1 m²/s"),
+        "{text}"
+    );
+}
+
+/// 3D (cases/inflow_channel_3d.yaml, d₀ = 0.04, a width of 5 columns, periodic across): the
+/// buffer makes layers over the whole width, so the volume made is U h_in W t to within the layer
+/// in the making (h_in W d₀, 2 % of in at t = 2 s), and new ids stay unique.
+#[test]
+fn the_3d_buffer_makes_u_h_in_w_t() {
+    let case = common::case("inflow_channel_3d.yaml", &[]);
+    let mut sim = Simulation::<3>::new(&case).unwrap();
+    while sim.state.time < case.simulate.end_time - 1e-12 {
+        sim.step().unwrap();
+    }
+    let st = &sim.state;
+    let v = washout::scenario::flow::particle_volume(&sim.par);
+    let made = st.flow.created as f64 * v;
+    let promised = U * H_IN * 0.2 * st.time;
+    let layer = H_IN * 0.2 * 0.04;
+    assert!(
+        made <= promised + 1e-12 && promised - made < layer,
+        "made {made} m³, promised {promised} m³"
+    );
+    let ids: HashSet<u32> = st.fluid.id.iter().copied().collect();
+    assert_eq!(ids.len(), st.fluid.len());
+    assert!(st.flow.deleted > 0);
+}

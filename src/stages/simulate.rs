@@ -1,6 +1,7 @@
 //! The simulate stage: runs the ISPH wash-out of a case and writes, under
 //! `outputs/<case>/simulate/`: `fluid.pvd` + `fluid_NNNNNN.vtu` frames, `walls.vtu` and
-//! `markers.vtu` once, `solver.csv`, `gauges.csv`, `forces.csv`, `stage.json`, and the
+//! `markers.vtu` once, `solver.csv`, `gauges.csv`, `forces.csv`, `flow.csv` (a case with an
+//! inflow or outflow), `stage.json`, and the
 //! checkpoints `checkpoint.bin` / `checkpoint.prev.bin` (see `io::checkpoint`). It starts from
 //! the voxelize stage's particle file when that is usable (see [`super::handoff`]).
 
