@@ -6,7 +6,9 @@
 # - Inflow buffer: x in [0, 0.2] m (3.3 kernel supports at d0 = 0.02), water depth h_in = 0.2 m
 #   on the bed, moving at U = 0.5 m/s along +x (Froude number U/sqrt(g h_in) = 0.36, subcritical
 #   like the paper's 10 m/s at 15 m), making a new column of particles every d0 it travels; its
-#   pressure is hydrostatic, rho g (0.2 - z) (Dirichlet rows, ARCHITECTURE.md).
+#   pressure is solved with the water downstream, except over its first kernel support
+#   (0.06 m), where it is hydrostatic, rho g (0.2 - z), for the storage upstream
+#   (ARCHITECTURE.md).
 # - Initial water: x in [0, 1] m to 0.2 m at 0.5 m/s (the inflow's state, so the run starts
 #   without an impulsive pressure shock).
 # - Weir: a box from x = 1.0 to 1.1 m, 0.06 m high: the downstream control of the subcritical

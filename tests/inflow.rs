@@ -131,18 +131,28 @@ fn made_particles_have_new_unique_ids() {
     assert!(r.next_id_above, "an id at or above the next id");
 }
 
-/// A buffer whose depth is not whole lattice rows would deliver another discharge than U h_in:
-/// refused at set-up with the lattice named.
-#[test]
-fn a_buffer_off_the_lattice_is_refused() {
-    let case = common::case("inflow_channel_2d.yaml", &["inflow.depth=0.19"]);
+/// The set-up error of the channel with `set`, which must contain `expected`.
+fn assert_refused(set: &str, expected: &str) {
+    let case = common::case("inflow_channel_2d.yaml", &[set]);
     let err = Simulation::<2>::new(&case)
         .err()
         .expect("set-up accepted")
         .to_string();
-    assert!(
-        err.contains("inflow: the buffer's cross-section holds 9 lattice points"),
-        "{err}"
+    assert!(err.contains(expected), "{err}");
+}
+
+/// A buffer whose depth is not whole lattice rows would deliver another discharge than U h_in;
+/// one shorter than two kernel supports has no room for fluid rows behind the hydrostatic ones:
+/// both refused at set-up.
+#[test]
+fn a_buffer_off_the_lattice_or_too_short_is_refused() {
+    assert_refused(
+        "inflow.depth=0.19",
+        "inflow: the buffer's cross-section holds 9 lattice points",
+    );
+    assert_refused(
+        "inflow.max=[0.1, 0.4]",
+        "inflow: the buffer is 0.1 m long, 1.67 kernel supports; it needs at least 2",
     );
 }
 

@@ -147,6 +147,7 @@ impl<const D: usize> Params<D> {
             inflow: crate::scenario::inflow::Buffer::from_case(
                 case,
                 &crate::scenario::lattice::<D>(case),
+                kernel.support(),
                 rho0,
                 -accel[D - 1],
             ),

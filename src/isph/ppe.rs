@@ -4,7 +4,7 @@
 //! with the Morris/Shao–Lo Laplacian Σ_j 2V (p_i − p_j) F_ij, the divergence
 //! ⟨∇·u*⟩_i = Σ_j V (u*_j − u*_i)·∇W_ij, p = 0 on free-surface particles, and the wall
 //! pressures as unknowns with their boundary rows (implicit Neumann condition, eq. 16), and
-//! hydrostatic Dirichlet rows in the inflow buffer (scenario::inflow).
+//! hydrostatic Dirichlet rows at the upstream end of the inflow buffer (scenario::inflow).
 //! Unknown k is fluid k for k < n_fluid and wall k − n_fluid after.
 
 use super::{Neighborhood, Params};
@@ -41,8 +41,12 @@ pub fn assemble<const D: usize>(
             if Some(i) == pinned {
                 return (vec![(i as u32, 1.0)], 0.0);
             }
-            if let Some(p) = par.inflow.as_ref().and_then(|b| b.pressure(&nb.all_pos[i])) {
-                // The inflow buffer's hydrostatic Dirichlet row (scenario::inflow).
+            if let Some(p) = par
+                .inflow
+                .as_ref()
+                .and_then(|b| b.dirichlet(&nb.all_pos[i]))
+            {
+                // The hydrostatic rows closing the inflow buffer upstream (scenario::inflow).
                 return (vec![(i as u32, 1.0)], p);
             }
             if surface[i] {

@@ -42,7 +42,7 @@ pub fn exchange<const D: usize>(par: &Params<D>, st: &mut State<D>, dt: f64) {
     if let Some(buffer) = &par.inflow {
         let step = buffer.velocity[0] * dt;
         for x in buffer.due_layers(&mut st.flow.travelled, step, par.d0) {
-            let p = buffer.pressure(&x).unwrap_or(0.0);
+            let p = buffer.hydrostatic(&x);
             st.fluid
                 .spawn(st.flow.next_id, x, buffer.velocity, p, par.rho_ref);
             st.nu_t.push(0.0);

@@ -1,13 +1,16 @@
 //! The inflow buffer (issue #6; paper §5.2: "a section where 10 m/s is imposed continuously"):
 //! the upstream boundary of a case. Its particles are the fluid particles inside the box
 //! `inflow: {min, max}`; each step they move with the imposed velocity U e_x (predictor,
-//! corrector and position update overridden), and their PPE rows are Dirichlet rows of the
-//! hydrostatic pressure ρ₀ g (z_s − z), z_s = bed + h_in, the inlet condition of Federico et al.
-//! (2012) and DualSPHysics' hydrostatic inlet option (Tafuni et al. 2018); ARCHITECTURE.md says
-//! why not fluid rows. New layers are made by travelled distance: whenever the buffer has moved
-//! d₀ a copy of its upstream-most lattice column is spawned at the upstream end, shifted by the
-//! distance travelled beyond d₀, so the columns stay d₀ apart and the density uniform. A buffer
-//! particle that passes the box's downstream end is ordinary fluid from the next step on.
+//! corrector and position update overridden). In the PPE they are fluid rows, so the pressure at
+//! the buffer's exit is solved with the water downstream, except over the first kernel support
+//! from the upstream end, where the rows are Dirichlet rows of the hydrostatic ρ₀ g (z_s − z),
+//! z_s = bed + h_in: they stand for the storage upstream that the case does not model (the
+//! hydrostatic inlet of Federico et al. 2012 and of DualSPHysics, Tafuni et al. 2018, confined
+//! to the buffer's upstream end; ARCHITECTURE.md has the measurements behind the choice).
+//! New layers are made by travelled distance: whenever the buffer has moved d₀ a copy of its
+//! upstream-most lattice column is spawned at the upstream end, shifted by the distance
+//! travelled beyond d₀, so the columns stay d₀ apart and the density uniform. A buffer particle
+//! that passes the box's downstream end is ordinary fluid from the next step on.
 
 use crate::config::model::Case;
 use crate::voxelize::Lattice;
@@ -23,6 +26,8 @@ pub struct Buffer<const D: usize> {
     pub velocity: Vector<D>,
     /// ρ₀ |g_z| of the hydrostatic Dirichlet value.
     pub rho_g: f64,
+    /// Rows of buffer particles upstream of this x are Dirichlet rows: min x + one support.
+    pub dirichlet_end: f64,
     /// Lattice indices of the water in the box at the start (up to the depth).
     pub fill: Vec<[i64; 3]>,
     /// The upstream-most column of `fill`: the layer spawned each time the buffer moved d₀.
@@ -34,7 +39,14 @@ pub struct Buffer<const D: usize> {
 }
 
 impl<const D: usize> Buffer<D> {
-    pub fn from_case(case: &Case, lattice: &Lattice<D>, rho0: f64, gravity: f64) -> Option<Self> {
+    /// The buffer of `case` on `lattice`; `support` is the kernel's.
+    pub fn from_case(
+        case: &Case,
+        lattice: &Lattice<D>,
+        support: f64,
+        rho0: f64,
+        gravity: f64,
+    ) -> Option<Self> {
         let inflow = case.inflow.as_ref()?;
         let v = |c: &[f64]| Vector::<D>::from_iterator(c.iter().copied());
         let (lo, hi) = (v(&inflow.min), v(&inflow.max));
@@ -57,6 +69,7 @@ impl<const D: usize> Buffer<D> {
             surface,
             velocity: Vector::<D>::from_fn(|k, _| if k == 0 { inflow.velocity } else { 0.0 }),
             rho_g: rho0 * gravity,
+            dirichlet_end: lo[0] + support,
             section: layer.len() as f64 * d0.powi(z as i32),
             expected_section: inflow.depth * width,
             fill,
@@ -69,19 +82,31 @@ impl<const D: usize> Buffer<D> {
         (0..D).all(|k| x[k] >= self.lo[k] && (x[k] < self.hi[k] || (k > 0 && x[k] == self.hi[k])))
     }
 
-    /// The Dirichlet pressure of a buffer particle at x, `None` outside the buffer: hydrostatic
-    /// ρ₀ g (z_s − z), 0 above z_s (the surface lies d₀/2 above the top row, as for the free
-    /// surface rows of the PPE, `ppe::surface_pressure`).
-    pub fn pressure(&self, x: &Vector<D>) -> Option<f64> {
-        self.contains(x)
-            .then(|| self.rho_g * (self.surface - x[D - 1]).max(0.0))
+    /// The hydrostatic pressure ρ₀ g (z_s − z) at x, 0 above z_s (the surface lies d₀/2 above
+    /// the top row, as for the free-surface rows of the PPE, `ppe::surface_pressure`).
+    pub fn hydrostatic(&self, x: &Vector<D>) -> f64 {
+        self.rho_g * (self.surface - x[D - 1]).max(0.0)
+    }
+
+    /// The Dirichlet value of the PPE row of a particle at x: the hydrostatic pressure in the
+    /// buffer's first support from its upstream end, `None` elsewhere (fluid rows).
+    pub fn dirichlet(&self, x: &Vector<D>) -> Option<f64> {
+        (self.contains(x) && x[0] < self.dirichlet_end).then(|| self.hydrostatic(x))
+    }
+
+    /// The buffer's length along x over the support: at least 2, one support of Dirichlet rows
+    /// and at least one of fluid rows, so that the water downstream never has a Dirichlet row in
+    /// its support and no fluid row of the buffer misses the water upstream.
+    pub fn supports_long(&self) -> f64 {
+        (self.hi[0] - self.lo[0]) / (self.dirichlet_end - self.lo[0])
     }
 
     /// u* = U + Δt a for the buffer particles among `pos` (rⁿ), a = gravity and body force:
     /// the predicted velocity whose projection by the hydrostatic pressure (∇p/ρ₀ = a) is U.
     /// Imposing u* = U instead made the divergence of eq. 4 see a jump of Δt g between buffer
     /// and fluid at the exit, and the PPE answered with a pressure excess of ~ρ₀ g d₀ there that
-    /// stopped and compressed the bottom row leaving the buffer until it sank through the bed.
+    /// stopped and compressed the bottom row leaving the buffer until it sank through the bed
+    /// (measured with Dirichlet rows over the whole buffer).
     pub fn impose(&self, pos: &[Vector<D>], accel: &Vector<D>, dt: f64, vel: &mut [Vector<D>]) {
         let u_star = self.velocity + accel * dt;
         for (x, u) in pos.iter().zip(vel.iter_mut()) {
@@ -134,7 +159,7 @@ mod tests {
         let case =
             crate::config::load_case_text(text, std::path::Path::new("c.yaml"), &[]).unwrap();
         let lattice = crate::scenario::lattice::<2>(&case);
-        Buffer::from_case(&case, &lattice, 1000.0, 9.81).unwrap()
+        Buffer::from_case(&case, &lattice, 0.06, 1000.0, 9.81).unwrap()
     }
 
     #[test]
@@ -144,9 +169,11 @@ mod tests {
         assert_eq!(b.layer.len(), 10);
         assert!(b.layer.iter().all(|x| (x[0] - 0.01).abs() < 1e-12));
         assert!((b.section - b.expected_section).abs() < 1e-12);
-        let p = b.pressure(&Vector::<2>::new(0.05, 0.19)).unwrap();
+        let p = b.dirichlet(&Vector::<2>::new(0.05, 0.19)).unwrap();
         assert!((p - 1000.0 * 9.81 * 0.01).abs() < 1e-9);
-        assert_eq!(b.pressure(&Vector::<2>::new(0.1, 0.05)), None);
+        assert_eq!(b.dirichlet(&Vector::<2>::new(0.07, 0.05)), None);
+        assert!(b.contains(&Vector::<2>::new(0.07, 0.05)));
+        assert!(!b.contains(&Vector::<2>::new(0.1, 0.05)));
     }
 
     #[test]

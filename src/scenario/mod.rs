@@ -108,7 +108,7 @@ pub fn build<const D: usize>(
         }
     }
     // Only the geometry of the buffer is used here; its pressure scale comes with Params.
-    if let Some(buffer) = inflow::Buffer::<D>::from_case(case, &lattice, 0.0, 0.0) {
+    if let Some(buffer) = inflow::Buffer::<D>::from_case(case, &lattice, support, 0.0, 0.0) {
         fill_buffer(&buffer, &lattice, &solids, &mut seen, &mut fluid, case).map_err(err)?;
     }
     if fluid.is_empty() {
@@ -140,6 +140,16 @@ fn fill_buffer<const D: usize>(
     case: &Case,
 ) -> Result<(), String> {
     let d0 = case.resolution.d0;
+    if buffer.supports_long() < 2.0 - 1e-9 {
+        return Err(format!(
+            "inflow: the buffer is {} m long, {:.2} kernel supports; it needs at least 2 \
+             ({} m): one of hydrostatic rows closing it upstream, then fluid rows at the imposed \
+             velocity; move inflow.max x downstream",
+            buffer.hi[0] - buffer.lo[0],
+            buffer.supports_long(),
+            2.0 * (buffer.dirichlet_end - buffer.lo[0])
+        ));
+    }
     if (buffer.section - buffer.expected_section).abs() > 1e-6 * buffer.expected_section {
         return Err(format!(
             "inflow: the buffer's cross-section holds {} lattice points ({} of water), not the \
