@@ -66,6 +66,7 @@ impl<const D: usize> Simulation<D> {
         crate::boundary::update_velocities(&par, &nb, &mut walls, &fluid.vel);
         let (rho0, _) = isph::density_and_surface(&par, &nb, &walls);
         fluid.rho = rho0;
+        let flow = scenario::flow::Flow::start(&fluid.id);
         let state = State {
             fluid,
             walls,
@@ -75,6 +76,7 @@ impl<const D: usize> Simulation<D> {
             f_max: par.accel.norm(),
             nu_t: vec![0.0; nf],
             bodies,
+            flow,
         };
         let solids = Solids::from_config(&case.walls);
         Simulation {
@@ -104,6 +106,7 @@ impl<const D: usize> Simulation<D> {
         self.coupling
             .advance(&mut st.bodies, &mut st.walls, &loads, report.dt);
         self.loads = loads;
+        scenario::flow::exchange(&self.par, &mut self.state, report.dt);
         Ok(report)
     }
 

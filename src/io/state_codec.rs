@@ -7,6 +7,7 @@ use super::{CsvTable, PvdCollection};
 use crate::isph::State;
 use crate::particles::{FluidSet, WallSet};
 use crate::rigid::{decode_rigid, encode_rigid};
+use crate::scenario::flow::Flow;
 use crate::Vector;
 
 type Read<T> = Result<T, String>;
@@ -173,6 +174,7 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
         f_max,
         nu_t,
         bodies,
+        flow,
     } = s;
     encode_fluid(w, fluid);
     encode_walls(w, walls);
@@ -182,6 +184,29 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
     w.f64(*f_max);
     reals(w, nu_t);
     w.seq(bodies, encode_rigid);
+    encode_flow(w, flow);
+}
+
+fn encode_flow(w: &mut Writer, f: &Flow) {
+    let Flow {
+        travelled,
+        created,
+        deleted,
+        next_id,
+    } = f;
+    w.f64(*travelled);
+    w.u64(*created);
+    w.u64(*deleted);
+    w.u32(*next_id);
+}
+
+fn decode_flow(r: &mut Reader) -> Read<Flow> {
+    Ok(Flow {
+        travelled: r.f64("inflow travelled distance")?,
+        created: r.u64("created particle count")?,
+        deleted: r.u64("deleted particle count")?,
+        next_id: r.u32("next particle id")?,
+    })
 }
 
 pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
@@ -195,8 +220,17 @@ pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
         nu_t: read_reals(r, "eddy viscosities")?,
         // A body takes at least its mass, inertia, pose, momenta and solver settings.
         bodies: r.seq(8 * 20, "rigid bodies", decode_rigid)?,
+        flow: decode_flow(r)?,
     };
     same_length("fluid", s.fluid.len(), &[s.nu_t.len()])?;
+    if let Some(&top) = s.fluid.id.iter().max() {
+        if top >= s.flow.next_id {
+            return Err(format!(
+                "next particle id {} is not above the largest id {top}",
+                s.flow.next_id
+            ));
+        }
+    }
     Ok(s)
 }
 
@@ -285,6 +319,12 @@ mod tests {
             f_max: 9.81,
             nu_t: vec![1e-300, 0.0, -0.0, 2.0, 3.0],
             bodies: vec![body()],
+            flow: Flow {
+                travelled: 0.1 / 3.0,
+                created: 12,
+                deleted: 7,
+                next_id: 5,
+            },
         }
     }
 
@@ -307,7 +347,7 @@ mod tests {
         );
         assert_eq!(
             pin,
-            (4, 1577, 0x7176_34e2_0cf9_32d6),
+            (5, 1605, 0x83a9_72df_b51b_0ec2),
             "layout changed: bump FORMAT_VERSION and update this pin"
         );
     }

@@ -2,6 +2,7 @@
 
 use crate::particles::{FluidSet, WallSet};
 use crate::rigid::RigidSystem;
+use crate::scenario::flow::Flow;
 
 #[derive(Debug, Clone)]
 pub struct State<const D: usize> {
@@ -18,4 +19,6 @@ pub struct State<const D: usize> {
     /// The rigid bodies moved by the fluid, in the order of the case's walls that have a
     /// `body` (coupling::Coupling places their wall particles).
     pub bodies: Vec<RigidSystem<D>>,
+    /// The open boundaries' counters (scenario::flow).
+    pub flow: Flow,
 }

@@ -41,6 +41,8 @@ pub struct Outputs {
     pub forces: CsvTable,
     /// bodies.csv (stages::body_rows); written only when the case has moving bodies.
     pub bodies: CsvTable,
+    /// flow.csv (scenario::flow), only for a case with an inflow or an outflow.
+    pub flow: Option<CsvTable>,
     pub counters: Counters,
 }
 
@@ -159,6 +161,8 @@ impl Outputs {
             gauges: CsvTable::new(&gauge_columns(case)),
             forces: CsvTable::new(&force_columns(case)),
             bodies: CsvTable::new(&body_columns(case)),
+            flow: (case.inflow.is_some() || case.outflow.is_some())
+                .then(|| CsvTable::new(&crate::scenario::flow::COLUMNS)),
             counters: Counters {
                 frame: 0,
                 next_frame: 0.0,
@@ -181,6 +185,7 @@ impl Outputs {
         if self.bodies.header().len() > 1 {
             files.push((dir.join("bodies.csv"), &self.bodies));
         }
+        files.extend(self.flow.iter().map(|t| (dir.join("flow.csv"), t)));
         files
     }
 
@@ -229,6 +234,9 @@ impl Outputs {
         if has_bodies(case) {
             self.bodies.push_row(&body_row(case, sim));
         }
+        if let Some(flow) = &mut self.flow {
+            flow.push_row(&crate::scenario::flow::row(&sim.par, &sim.state));
+        }
         match case.output.probe_interval {
             // Every step.
             0.0 => self.counters.next_probe = time,
@@ -263,6 +271,7 @@ impl Outputs {
             gauges,
             forces,
             bodies,
+            flow,
             counters,
         } = self;
         let Counters {
@@ -277,6 +286,10 @@ impl Outputs {
         } = counters;
         encode_pvd(w, pvd);
         for t in [solver, gauges, forces, bodies] {
+            encode_table(w, t);
+        }
+        w.bool(flow.is_some());
+        if let Some(t) = flow {
             encode_table(w, t);
         }
         w.u64(*frame);
@@ -297,6 +310,13 @@ impl Outputs {
         let gauges = decode_table(r, fresh.gauges.header(), "gauge table")?;
         let forces = decode_table(r, fresh.forces.header(), "force table")?;
         let bodies = decode_table(r, fresh.bodies.header(), "body table")?;
+        let has_flow = r.bool("flow table flag")?;
+        let flow = match (&fresh.flow, has_flow) {
+            (Some(t), true) => Some(decode_table(r, t.header(), "flow table")?),
+            (None, false) => None,
+            (Some(_), false) => return Err("no flow table, this case writes one".into()),
+            (None, true) => return Err("a flow table, this case writes none".into()),
+        };
         let counters = Counters {
             frame: r.u64("frame counter")?,
             next_frame: r.f64("next frame time")?,
@@ -320,6 +340,7 @@ impl Outputs {
             gauges,
             forces,
             bodies,
+            flow,
             counters,
         })
     }
