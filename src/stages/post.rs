@@ -7,7 +7,9 @@
 //! - `filtered_<body>.csv`: the filtered histories on the uniform grid the filter ran on;
 //! - `design.csv` (with `post.design`): the design-code estimates beside the simulated peak;
 //! - `verdict.csv` and `verdict_history.csv` (with `post.supports`): the wash-out verdict
-//!   taken on the filtered forces.
+//!   taken on the filtered forces;
+//! - `motion.csv` (when the simulate stage wrote `bodies.csv`): per moving body its largest
+//!   displacement and rotation and when it left its supports (post::motion).
 //!
 //! The filter is the case's `post.cutoff_hz` per pass (`Cutoff::PerPass`) and `post.order`.
 
@@ -26,6 +28,9 @@ pub const SUMMARY: &str = "summary.csv";
 pub const DESIGN: &str = "design.csv";
 pub const VERDICT: &str = "verdict.csv";
 pub const VERDICT_HISTORY: &str = "verdict_history.csv";
+/// The verdict from the simulated motion, when the simulate stage wrote bodies.csv.
+pub const MOTION: &str = "motion.csv";
+const BODIES: &str = "bodies.csv";
 
 /// The filtered history file of `body`.
 pub fn filtered_name(body: &str) -> String {
@@ -157,8 +162,19 @@ pub fn run(case: &Case, sim_dir: &Path, dir: &Path) -> Result<Outcome, PostStage
     let bodies = judged(case, &forces)?;
     let design = design_rows(case, &bodies, &peaks, &gauge_peaks)?;
     let verdicts = verdict_tables(case, &bodies, &filtered)?;
+    let bodies_path = sim_dir.join(BODIES);
+    let motion = if bodies_path.is_file() {
+        let (header, rows) = read_table(&bodies_path)?;
+        let m = crate::post::motions(&header, &rows).map_err(|message| PostStageError::Data {
+            path: bodies_path.clone(),
+            message,
+        })?;
+        Some(super::post_rows::motion_csv(&m))
+    } else {
+        None
+    };
     super::prepare(dir, |name| {
-        name.starts_with("filtered_") || [DESIGN, VERDICT, VERDICT_HISTORY].contains(&name)
+        name.starts_with("filtered_") || [DESIGN, VERDICT, VERDICT_HISTORY, MOTION].contains(&name)
     })?;
     io::write_atomic(
         &dir.join(SUMMARY),
@@ -175,6 +191,9 @@ pub fn run(case: &Case, sim_dir: &Path, dir: &Path) -> Result<Outcome, PostStage
             table.push_row(&row);
         }
         table.write(&dir.join(filtered_name(body)))?;
+    }
+    if let Some(text) = motion {
+        io::write_atomic(&dir.join(MOTION), text.as_bytes())?;
     }
     if let Some(text) = design {
         io::write_atomic(&dir.join(DESIGN), text.as_bytes())?;

@@ -285,3 +285,32 @@ pub fn verdict_tables(
         files: Some((text_csv(&VERDICT_COLUMNS, &rows), history)),
     })
 }
+
+pub const MOTION_COLUMNS: [&str; 7] = [
+    "body",
+    "max_displacement_m",
+    "max_displacement_time",
+    "max_rotation_rad",
+    "max_rotation_time",
+    "left_supports_at",
+    "first_released",
+];
+
+/// motion.csv: one row per moving body (post::motion); empty cells where it never left.
+pub fn motion_csv(motions: &[crate::post::Motion]) -> String {
+    let rows: Vec<Vec<String>> = motions
+        .iter()
+        .map(|m| {
+            vec![
+                m.body.clone(),
+                number(m.max_displacement),
+                number(m.max_displacement_time),
+                number(m.max_rotation),
+                number(m.max_rotation_time),
+                m.left_supports_at.map(number).unwrap_or_default(),
+                m.first_released.clone().unwrap_or_default(),
+            ]
+        })
+        .collect();
+    text_csv(&MOTION_COLUMNS, &rows)
+}
