@@ -100,7 +100,9 @@ impl<const D: usize> Simulation<D> {
             isph::step(&self.par, &mut self.state, None)?
         } else {
             let mut relax = Relaxation::new(&self.coupling, &self.state.bodies);
-            isph::step(&self.par, &mut self.state, Some(&mut relax))?
+            let (mut report, loads) = isph::step(&self.par, &mut self.state, Some(&mut relax))?;
+            report.coupling_converged = !relax.stalled;
+            (report, loads)
         };
         let st = &mut self.state;
         self.coupling

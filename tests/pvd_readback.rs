@@ -1,15 +1,17 @@
 //! Every `.pvd` the pipeline writes is read back by an independent reader (issue 7): Python's
-//! own XML parser for the collection, meshio for each frame (`python3 -m pip install meshio
-//! numpy`, as `.ci/run` does; a missing reader fails the test). The frames must be the ones
-//! the case asks for — one at t = 0 and one at the first step at or after each multiple of
-//! `output.frame_interval` up to the end — with the fluid's fields on every point.
+//! own XML parser for the collection, meshio for each fluid frame and VTK's
+//! `vtkXMLPolyDataReader` for a body's surfaces (`python3 -m pip install meshio numpy vtk`, as
+//! `.ci/run` does; a missing reader fails the test). The frames must be the ones the case
+//! asks for — one at t = 0 and one at the first step at or after each multiple of
+//! `output.frame_interval` up to the end — with the fluid's fields on every point, and a moving
+//! body's surface (`<body>.pvd`) at the same times.
 
 mod common;
 
 use std::path::Path;
 use std::process::Command;
 
-const INSTALL: &str = "python3 -m pip install meshio numpy";
+const INSTALL: &str = "python3 -m pip install meshio numpy vtk";
 
 const PY_CHECK: &str = r#"
 import sys, os, json
@@ -43,15 +45,35 @@ for s in sets:
         assert abs(m.points[:, 1]).max() == 0.0, "a 2D case lives in the x-z plane"
     ids = np.asarray(m.point_data["id"]).ravel()
     assert len(set(ids.tolist())) == n, "particle ids are not unique"
-print(json.dumps({"frames": len(sets), "points": n0, "times": times}))
+for body in sys.argv[6:]:
+    b = ET.parse(os.path.join(os.path.dirname(pvd), body + ".pvd")).getroot().find("Collection").findall("DataSet")
+    assert [float(s.get("timestep")) for s in b] == times, body
+    import vtk
+    for s in b:
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(os.path.join(os.path.dirname(pvd), s.get("file")))
+        r.Update()
+        assert r.GetErrorCode() == 0, s.get("file")
+        poly = r.GetOutput()
+        assert poly.GetNumberOfPolys() > 0, s.get("file")
+        assert poly.GetCellData().GetArray("normal") is not None, s.get("file")
+print(json.dumps({"frames": len(sets), "points": n0, "times": times, "bodies": sys.argv[6:]}))
 "#;
 
-fn read_back(pvd: &Path, interval: f64, end: f64, dt_max: f64, dim: usize) -> String {
+fn read_back(
+    pvd: &Path,
+    interval: f64,
+    end: f64,
+    dt_max: f64,
+    dim: usize,
+    bodies: &[String],
+) -> String {
     let out = Command::new("python3")
         .args(["-c", PY_CHECK])
         .arg(pvd)
         .args([interval, end, dt_max].map(|x| x.to_string()))
         .arg(dim.to_string())
+        .args(bodies)
         .output()
         .unwrap_or_else(|e| {
             panic!("python3 does not run ({e}): install Python 3, then `{INSTALL}`")
@@ -87,7 +109,21 @@ fn simulate_and_read_back(case: &str, tag: &str, sets: &[&str], interval: f64, e
     let (header, rows) = washout::io::read_csv(&stage.join("solver.csv")).unwrap();
     let k = header.iter().position(|h| h == "dt").unwrap();
     let dt_max = rows.iter().map(|r| r[k]).fold(0.0, f64::max);
-    let report = read_back(&stage.join("fluid.pvd"), interval, end, dt_max, c.dimension);
+    let bodies: Vec<String> = c
+        .bodies
+        .iter()
+        .zip(&c.wall_names)
+        .filter(|(b, _)| b.is_some())
+        .map(|(_, n)| n.clone())
+        .collect();
+    let report = read_back(
+        &stage.join("fluid.pvd"),
+        interval,
+        end,
+        dt_max,
+        c.dimension,
+        &bodies,
+    );
     eprintln!("{case}: {report}");
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -111,5 +147,18 @@ fn fluid_pvd_of_a_3d_run_reads_back_with_meshio() {
         &["resolution.d0=0.1"],
         0.01,
         0.03,
+    );
+}
+
+/// A moving body's `<body>.pvd`: its surfaces at the fluid's frame times, triangles with
+/// their normals.
+#[test]
+fn a_moving_body_pvd_reads_back_with_meshio() {
+    simulate_and_read_back(
+        "anchored_box_2d.yaml",
+        "pvdbody",
+        &["resolution.d0=0.04"],
+        0.02,
+        0.06,
     );
 }

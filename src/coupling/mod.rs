@@ -15,12 +15,15 @@
 mod build;
 mod mass;
 mod relax;
+mod surface;
 
 pub use build::rigid_system;
 pub use mass::{body_mass, outline, BodyMass};
 pub use relax::Relaxation;
+pub use surface::{body_surface, placed};
 
 use crate::config::model::Case;
+use crate::geometry::stl::RawMesh;
 use crate::isph::WallForce;
 use crate::particles::WallSet;
 use crate::rigid::{Placement, RigidSystem, Wrench};
@@ -35,6 +38,8 @@ pub(crate) struct Link<const D: usize> {
     pub(crate) pos: Vec<Vector<D>>,
     pub(crate) normal: Vec<Vector<D>>,
     pub(crate) marker: Vec<Vector<D>>,
+    /// The solid's surface in the body frame (for `<body>.pvd`).
+    pub(crate) surface: RawMesh,
 }
 
 /// The moving bodies of a case; the rigid states themselves live in `State::bodies` (they are
@@ -59,6 +64,7 @@ impl<const D: usize> Coupling<D> {
                 .collect();
             links.push(Link {
                 solid: solid as u16,
+                surface: body_surface(&case.walls[solid], &x0, case.resolution.d0),
                 pos: particles.iter().map(|&k| walls.pos[k] - x0).collect(),
                 normal: particles.iter().map(|&k| walls.normal[k]).collect(),
                 marker: particles.iter().map(|&k| walls.marker[k] - x0).collect(),
@@ -85,6 +91,15 @@ impl<const D: usize> Coupling<D> {
             .iter()
             .zip(systems)
             .map(|(l, s)| (l.solid, s.body.position))
+            .collect()
+    }
+
+    /// Each body's surface at its current pose, with its solid index.
+    pub fn surfaces(&self, systems: &[RigidSystem<D>]) -> Vec<(u16, RawMesh)> {
+        self.links
+            .iter()
+            .zip(systems)
+            .map(|(l, s)| (l.solid, placed(&l.surface, &Placement::of(&s.body))))
             .collect()
     }
 

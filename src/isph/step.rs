@@ -46,6 +46,9 @@ pub struct StepReport {
     pub iterations: usize,
     /// Pressure solves of the coupling's sub-iterations (0 without moving bodies).
     pub sub_iterations: usize,
+    /// Whether the sub-iterations met their tolerance (true without moving bodies); set by
+    /// the caller that owns the coupler (`Simulation::step`).
+    pub coupling_converged: bool,
     pub residual: f64,
     pub converged: bool,
     /// Largest compression max(ρ*/ρ_ref − 1, 0) over the fluid particles.
@@ -241,6 +244,7 @@ pub fn step<const D: usize>(
         alpha,
         iterations,
         sub_iterations,
+        coupling_converged: true,
         residual: solve.residual,
         converged: solve.converged,
         density_error,

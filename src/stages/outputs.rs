@@ -41,6 +41,8 @@ pub struct Outputs {
     pub forces: CsvTable,
     /// bodies.csv (stages::body_rows); written only when the case has moving bodies.
     pub bodies: CsvTable,
+    /// The names of the moving bodies (their `<body>.pvd`); from the case, not saved.
+    pub moving: Vec<String>,
     /// flow.csv (scenario::flow), only for a case with an inflow or an outflow.
     pub flow: Option<CsvTable>,
     pub counters: Counters,
@@ -145,11 +147,24 @@ pub fn frame_name(k: u64) -> String {
     format!("fluid_{k:06}.vtu")
 }
 
+/// The frame index of a frame file: `fluid_<k>.vtu`, or a moving body's `<body>_<k>.vtp`
+/// (six digits).
 pub fn frame_index(name: &str) -> Option<u64> {
-    name.strip_prefix("fluid_")?
-        .strip_suffix(".vtu")?
-        .parse()
-        .ok()
+    if let Some(k) = name
+        .strip_prefix("fluid_")
+        .and_then(|r| r.strip_suffix(".vtu"))
+    {
+        return k.parse().ok();
+    }
+    let (_, k) = name.strip_suffix(".vtp")?.rsplit_once('_')?;
+    (k.len() == 6 && k.bytes().all(|b| b.is_ascii_digit()))
+        .then(|| k.parse().ok())
+        .flatten()
+}
+
+/// A moving body's frame file: `<body>_<k>.vtp`, the same k as the fluid's frame.
+fn body_frame_name(body: &str, k: u64) -> String {
+    format!("{body}_{k:06}.vtp")
 }
 
 impl Outputs {
@@ -161,6 +176,13 @@ impl Outputs {
             gauges: CsvTable::new(&gauge_columns(case)),
             forces: CsvTable::new(&force_columns(case)),
             bodies: CsvTable::new(&body_columns(case)),
+            moving: case
+                .bodies
+                .iter()
+                .zip(&case.wall_names)
+                .filter(|(b, _)| b.is_some())
+                .map(|(_, n)| n.clone())
+                .collect(),
             flow: (case.inflow.is_some() || case.outflow.is_some())
                 .then(|| CsvTable::new(&crate::scenario::flow::COLUMNS)),
             counters: Counters {
@@ -189,9 +211,17 @@ impl Outputs {
         files
     }
 
-    /// Rewrite the frame list and the tables (each atomically).
+    /// Rewrite the frame lists and the tables (each atomically). A moving body's `<body>.pvd`
+    /// lists its surfaces at the fluid's frame times.
     pub fn flush(&self, dir: &Path) -> Result<(), IoError> {
         self.pvd.write(&dir.join("fluid.pvd"))?;
+        for body in &self.moving {
+            let mut pvd = PvdCollection::new();
+            for (k, (t, _)) in self.pvd.entries.iter().enumerate() {
+                pvd.push(*t, body_frame_name(body, k as u64));
+            }
+            pvd.write(&dir.join(format!("{body}.pvd")))?;
+        }
         for (path, table) in self.files(dir) {
             table.write(&path)?;
         }
@@ -254,6 +284,13 @@ impl Outputs {
         let time = sim.state.time;
         let name = frame_name(self.counters.frame);
         io::write_vtu(&dir.join(&name), &sim.state.fluid.point_cloud())?;
+        for (solid, surface) in sim.coupling.surfaces(&sim.state.bodies) {
+            let body = &case.wall_names[solid as usize];
+            io::write_vtp(
+                &dir.join(body_frame_name(body, self.counters.frame)),
+                &surface,
+            )?;
+        }
         self.pvd.push(time, name);
         self.counters.frame += 1;
         advance(
@@ -271,6 +308,8 @@ impl Outputs {
             gauges,
             forces,
             bodies,
+            // From the case, not state.
+            moving: _,
             flow,
             counters,
         } = self;
@@ -340,6 +379,7 @@ impl Outputs {
             gauges,
             forces,
             bodies,
+            moving: fresh.moving,
             flow,
             counters,
         })
@@ -356,5 +396,8 @@ mod tests {
         assert_eq!(frame_index("fluid_000012.vtu"), Some(12));
         assert_eq!(frame_index("fluid.pvd"), None);
         assert_eq!(frame_index("fluid_x.vtu"), None);
+        assert_eq!(body_frame_name("box", 12), "box_000012.vtp");
+        assert_eq!(frame_index("box_000012.vtp"), Some(12));
+        assert_eq!(frame_index("surface_1.vtp"), None);
     }
 }

@@ -149,6 +149,12 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
                 sim.state.step, rep.iterations, rep.residual, case.simulate.solver.tolerance
             ));
         }
+        if !rep.coupling_converged {
+            warn(&bar, opt.progress, format!(
+                "warning: step {}: the body coupling's sub-iterations stopped at their limit ({} solves) before the loads and the body's acceleration agreed",
+                sim.state.step, rep.sub_iterations
+            ));
+        }
         if let Some(fixed) = case.simulate.time_step.fixed {
             if fixed > rep.dt_limit && !out.counters.warned_fixed {
                 out.counters.warned_fixed = true;
