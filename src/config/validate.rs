@@ -84,6 +84,18 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         .as_ref()
         .map(|p| super::post::post(p, &root.key("post"), dimension, &output))
         .transpose()?;
+    // A misspelt body would only show at the post stage, after the simulation it needs.
+    if let Some(body) = post.as_ref().and_then(|p| p.body.as_ref()) {
+        if !wall_names.contains(body) {
+            return Err(Issue::new(
+                &root.key("post").key("body"),
+                format!(
+                    "expected one of the wall names ({}), got \"{body}\"",
+                    wall_names.join(", ")
+                ),
+            ));
+        }
+    }
     let inflow = raw
         .inflow
         .as_ref()

@@ -8,7 +8,8 @@ fluid:
     - { min: [0.0, 0.0], max: [1.0, 0.3] }
 walls:
   - tank: { min: [0, 0], max: [4, 1] }
-  - box: { min: [2.0, 0.35], max: [2.2, 0.4] }
+  - name: girder
+    box: { min: [2.0, 0.35], max: [2.2, 0.4] }
 resolution:
   d0: 0.01
 simulate:
