@@ -50,30 +50,44 @@ fn section_samples<const D: usize>(section: &Section, spacing: f64) -> Vec<Surfa
     out
 }
 
-/// Each triangle cut into n² congruent sub-triangles (n edge divisions, the longest edge
-/// piece ≤ `spacing`), sampled at their centroids.
+/// Each triangle bisected at the midpoint of its longest edge until no edge is longer than
+/// `spacing`, sampled at the pieces' centroids. The piece count follows the area (and the
+/// perimeter) rather than the longest edge squared: n² congruent pieces with n set by the
+/// longest edge put 10⁵ samples on each of the long, thin triangles of an extruded girder
+/// (12.2 m by 0.2 m), and `check` of the real girder ran out of 24 GB.
 fn mesh_samples<const D: usize>(mesh: &MeshSolid, spacing: f64) -> Vec<SurfaceSample<D>> {
     let m = &mesh.mesh;
     let mut out = Vec::new();
+    let mut stack = Vec::new();
     for (k, f) in m.faces.iter().enumerate() {
-        let [a, b, c] = f.map(|i| vector::<D>(&m.vertices[i as usize]));
-        let (u, v) = (b - a, c - a);
-        let longest = u.norm().max(v.norm()).max((c - b).norm());
-        let n = (longest / spacing).ceil().max(1.0) as usize;
         let normal = vector::<D>(&mesh.face_normal(k));
-        let area = 0.5 * u.cross(&v).norm() / (n * n) as f64;
-        let at = |i: f64, j: f64| a + u * (i / n as f64) + v * (j / n as f64);
-        let mut push = |x: Vector<D>| out.push(SurfaceSample { x, normal, area });
-        for i in 0..n {
-            for j in 0..n - i {
-                let (fi, fj) = (i as f64, j as f64);
-                // The upright sub-triangle (i, j), (i+1, j), (i, j+1) ...
-                push((at(fi, fj) + at(fi + 1.0, fj) + at(fi, fj + 1.0)) / 3.0);
-                // ... and the inverted one beside it, where there is room.
-                if i + j + 1 < n {
-                    push((at(fi + 1.0, fj) + at(fi, fj + 1.0) + at(fi + 1.0, fj + 1.0)) / 3.0);
-                }
+        stack.push(f.map(|i| vector::<D>(&m.vertices[i as usize])));
+        while let Some([a, b, c]) = stack.pop() {
+            let edges = [(b - a).norm(), (c - b).norm(), (a - c).norm()];
+            let (longest, at) =
+                edges.iter().enumerate().fold(
+                    (0.0, 0),
+                    |(l, k), (j, &e)| if e > l { (e, j) } else { (l, k) },
+                );
+            if longest <= spacing {
+                let area = 0.5 * (b - a).cross(&(c - a)).norm();
+                out.push(SurfaceSample {
+                    x: (a + b + c) / 3.0,
+                    normal,
+                    area,
+                });
+                continue;
             }
+            // Split the longest edge (a–b, b–c or c–a) at its midpoint; both halves keep the
+            // winding.
+            let [p, q, r] = match at {
+                0 => [a, b, c],
+                1 => [b, c, a],
+                _ => [c, a, b],
+            };
+            let mid = (p + q) * 0.5;
+            stack.push([p, mid, r]);
+            stack.push([mid, q, r]);
         }
     }
     out
