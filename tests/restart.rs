@@ -53,6 +53,23 @@ const INFLOW: Scene = Scene {
     ],
 };
 
+/// A floating box (issue #6) released above its equilibrium, to t = 0.6 s (60 steps, ~4 s on
+/// one thread): the rigid body moves across every checkpoint (every 0.05 s), frames every
+/// 0.02 s with the body's surface.
+const FLOATING: Scene = Scene {
+    case: "floating_box_2d",
+    sets: &[
+        "--set",
+        "resolution.d0=0.02",
+        "--set",
+        "simulate.end_time=0.6",
+        "--set",
+        "simulate.checkpoint.every_time=0.05",
+        "--set",
+        "output.frame_interval=0.02",
+    ],
+};
+
 const SETS: &[&str] = DAM.sets;
 
 impl Scene {
@@ -236,6 +253,31 @@ fn inflow_run_killed_and_resumed_is_bitwise_identical() {
     child.wait().unwrap();
     run_ok(INFLOW.command(&dir, "b", &["--resume"]));
     assert_same_as(&a, &INFLOW.stage(&dir, "b"));
+}
+
+/// A moving rigid body across a checkpoint: its pose, momenta, accelerations (the coupling's
+/// first guess) and support forces are restored, so bodies.csv, forces.csv and the body's
+/// surface frames match the uninterrupted run byte for byte.
+#[test]
+fn moving_body_killed_and_resumed_is_bitwise_identical() {
+    let a = uninterrupted(&FLOATING, "restart-floating-reference");
+    let bodies = fs::read_to_string(a.join("bodies.csv")).unwrap();
+    let z: Vec<f64> = bodies
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().parse().unwrap())
+        .collect();
+    assert!(
+        z[0] - z[z.len() - 1] > 0.02,
+        "the box did not move: {:?}",
+        (z[0], z[z.len() - 1])
+    );
+    let dir = temp_dir("restart-floating");
+    let mut child = start_scene_and_wait(&FLOATING, &dir, "b", &[]);
+    child.kill().unwrap();
+    child.wait().unwrap();
+    run_ok(FLOATING.command(&dir, "b", &["--resume"]));
+    assert_same_as(&a, &FLOATING.stage(&dir, "b"));
 }
 
 #[test]
