@@ -247,12 +247,7 @@ fn inflow_run_killed_and_resumed_is_bitwise_identical() {
         last[2] > 0.0 && last[3] > 0.0,
         "no particle made or deleted: {flow}"
     );
-    let dir = temp_dir("restart-inflow");
-    let mut child = start_scene_and_wait(&INFLOW, &dir, "b", &[]);
-    child.kill().unwrap();
-    child.wait().unwrap();
-    run_ok(INFLOW.command(&dir, "b", &["--resume"]));
-    assert_same_as(&a, &INFLOW.stage(&dir, "b"));
+    kill_resume_and_compare(&INFLOW, "restart-inflow", &a);
 }
 
 /// A moving rigid body across a checkpoint: its pose, momenta, accelerations (the coupling's
@@ -272,12 +267,18 @@ fn moving_body_killed_and_resumed_is_bitwise_identical() {
         "the box did not move: {:?}",
         (z[0], z[z.len() - 1])
     );
-    let dir = temp_dir("restart-floating");
-    let mut child = start_scene_and_wait(&FLOATING, &dir, "b", &[]);
+    kill_resume_and_compare(&FLOATING, "restart-floating", &a);
+}
+
+/// Kills a run of `scene` after a checkpoint, resumes it, and compares every output with the
+/// uninterrupted run in `a`.
+fn kill_resume_and_compare(scene: &Scene, tag: &str, a: &Path) {
+    let dir = temp_dir(tag);
+    let mut child = start_scene_and_wait(scene, &dir, "b", &[]);
     child.kill().unwrap();
     child.wait().unwrap();
-    run_ok(FLOATING.command(&dir, "b", &["--resume"]));
-    assert_same_as(&a, &FLOATING.stage(&dir, "b"));
+    run_ok(scene.command(&dir, "b", &["--resume"]));
+    assert_same_as(a, &scene.stage(&dir, "b"));
 }
 
 #[test]

@@ -3,6 +3,7 @@
 //! triangles, a mesh its own; a 2D body (box or section) is its outline extruded into a ribbon
 //! d₀ wide across y, so that ParaView draws it in the x–z plane with the particles.
 
+use super::mass::outline;
 use crate::config::model::Solid;
 use crate::geometry::stl::RawMesh;
 use crate::rigid::Placement;
@@ -46,44 +47,27 @@ pub fn body_surface<const D: usize>(solid: &Solid, x0: &Vector<D>, d0: f64) -> R
         }
         return mesh;
     }
-    match solid {
-        Solid::Box { min, max } => {
-            for corner in 0..8usize {
-                let pick = |axis: usize| {
-                    let v = if corner >> axis & 1 == 1 {
-                        max[axis]
-                    } else {
-                        min[axis]
-                    };
-                    v - x0[axis]
-                };
-                mesh.vertices.push([pick(0), pick(1), pick(2)]);
-            }
-            // Outward-wound faces of the unit cube with corner bits (x, y, z).
-            const QUADS: [[u32; 4]; 6] = [
-                [0, 2, 3, 1],
-                [4, 5, 7, 6],
-                [0, 1, 5, 4],
-                [2, 6, 7, 3],
-                [0, 4, 6, 2],
-                [1, 3, 7, 5],
-            ];
-            for q in QUADS {
-                mesh.faces.push([q[0], q[1], q[2]]);
-                mesh.faces.push([q[0], q[2], q[3]]);
-            }
-        }
-        Solid::Mesh(wall) => {
-            let m = &wall.geometry.solid.mesh;
-            mesh.vertices = m
-                .vertices
-                .iter()
-                .map(|v| [v[0] - x0[0], v[1] - x0[1], v[2] - x0[2]])
-                .collect();
-            mesh.faces = m.faces.clone();
-        }
-        Solid::Tank { .. } | Solid::Plane { .. } => {}
-    }
+    // The outline's vertices (box corners with bit k set at max along axis k, or the mesh's).
+    mesh.vertices = outline::<D>(solid)
+        .iter()
+        .map(|v| [v[0] - x0[0], v[1] - x0[1], v[2] - x0[2]])
+        .collect();
+    mesh.faces = match solid {
+        // Outward-wound faces of the box, as quads of corner indices.
+        Solid::Box { .. } => [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ]
+        .iter()
+        .flat_map(|q: &[u32; 4]| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+        .collect(),
+        Solid::Mesh(wall) => wall.geometry.solid.mesh.faces.clone(),
+        Solid::Tank { .. } | Solid::Plane { .. } => Vec::new(),
+    };
     mesh
 }
 

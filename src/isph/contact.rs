@@ -71,6 +71,8 @@ pub fn apply<const D: usize>(
 ) -> usize {
     let nf = nb.n_fluid;
     let r_min = CONTACT_DISTANCE * par.d0;
+    // Only moving walls need the face check; a scene of fixed walls skips its neighbour pass.
+    let moving = walls.wall_vel.iter().any(|v| *v != Vector::<D>::zeros());
     pos.par_iter_mut()
         .zip(vel.par_iter_mut())
         .enumerate()
@@ -95,7 +97,9 @@ pub fn apply<const D: usize>(
                 }
                 moved = true;
             }
-            moved |= behind_face(par, nb, walls, i, x, u);
+            if moving {
+                moved |= behind_face(par, nb, walls, i, x, u);
+            }
             usize::from(moved)
         })
         .sum()

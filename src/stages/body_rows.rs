@@ -17,8 +17,12 @@ fn axes(dim: usize) -> &'static [&'static str] {
     }
 }
 
-/// Per body of the case: (its name, per support: (name, how many rigid supports it made)).
-fn bodies(case: &Case) -> Vec<(String, Vec<(String, usize)>)> {
+/// Per moving body of the case: its name and, per support, (name, how many rigid supports it
+/// made: the outline's vertices for a `ground`, else 1). Empty without moving bodies.
+pub type BodyLayout = Vec<(String, Vec<(String, usize)>)>;
+
+/// The layout of bodies.csv, made once per run (`Outputs::new`).
+pub fn body_layout(case: &Case) -> BodyLayout {
     case.bodies
         .iter()
         .enumerate()
@@ -43,24 +47,16 @@ fn bodies(case: &Case) -> Vec<(String, Vec<(String, usize)>)> {
         .collect()
 }
 
-pub fn has_bodies(case: &Case) -> bool {
-    case.bodies.iter().any(Option::is_some)
-}
-
-pub fn body_columns(case: &Case) -> Vec<String> {
-    let ax = axes(case.dimension);
-    let angles: &[&str] = if case.dimension == 2 {
+pub fn body_columns(dim: usize, layout: &BodyLayout) -> Vec<String> {
+    let ax = axes(dim);
+    let angles: &[&str] = if dim == 2 {
         &["angle"]
     } else {
         &["roll", "pitch", "yaw"]
     };
-    let spins: &[&str] = if case.dimension == 2 {
-        &["y"]
-    } else {
-        &["x", "y", "z"]
-    };
+    let spins: &[&str] = if dim == 2 { &["y"] } else { &["x", "y", "z"] };
     let mut cols = vec!["t".to_string()];
-    for (b, supports) in bodies(case) {
+    for (b, supports) in layout {
         cols.extend(ax.iter().map(|a| format!("{b}_{a}")));
         cols.extend(angles.iter().map(|a| format!("{b}_{a}")));
         cols.extend(ax.iter().map(|a| format!("{b}_v{a}")));
@@ -74,9 +70,9 @@ pub fn body_columns(case: &Case) -> Vec<String> {
     cols
 }
 
-pub fn body_row<const D: usize>(case: &Case, sim: &Simulation<D>) -> Vec<f64> {
+pub fn body_row<const D: usize>(layout: &BodyLayout, sim: &Simulation<D>) -> Vec<f64> {
     let mut row = vec![sim.state.time];
-    for (k, (_, supports)) in bodies(case).iter().enumerate() {
+    for (k, (_, supports)) in layout.iter().enumerate() {
         let s = &sim.state.bodies[k];
         let b = &s.body;
         row.extend(b.position.iter());
@@ -99,8 +95,8 @@ pub fn body_row<const D: usize>(case: &Case, sim: &Simulation<D>) -> Vec<f64> {
         }
         let mut first = 0;
         for (_, count) in supports {
-            let group = &s.supports[first..first + count];
-            first += count;
+            let group = &s.supports[first..first + *count];
+            first += *count;
             let mut f = crate::Vector::<D>::zeros();
             for x in group {
                 f += x.force;

@@ -2,7 +2,7 @@
 //! frame list it rewrites, and its counters. All of it goes into a checkpoint, so a resumed run
 //! writes exactly what an uninterrupted one would.
 
-use super::body_rows::{body_columns, body_row, has_bodies};
+use super::body_rows::{body_columns, body_layout, body_row, BodyLayout};
 use crate::config::model::{Case, GaugeKind};
 use crate::forces::BodyForce;
 use crate::io::binary::{Reader, Writer};
@@ -41,8 +41,9 @@ pub struct Outputs {
     pub forces: CsvTable,
     /// bodies.csv (stages::body_rows); written only when the case has moving bodies.
     pub bodies: CsvTable,
-    /// The names of the moving bodies (their `<body>.pvd`); from the case, not saved.
-    pub moving: Vec<String>,
+    /// The moving bodies and their supports (bodies.csv, `<body>.pvd`); from the case, not
+    /// saved.
+    pub layout: BodyLayout,
     /// flow.csv (scenario::flow), only for a case with an inflow or an outflow.
     pub flow: Option<CsvTable>,
     pub counters: Counters,
@@ -170,19 +171,14 @@ fn body_frame_name(body: &str, k: u64) -> String {
 impl Outputs {
     /// Empty tables for `case`, before frame 0.
     pub fn new(case: &Case) -> Self {
+        let layout = body_layout(case);
         Outputs {
             pvd: PvdCollection::new(),
             solver: CsvTable::new(&SOLVER_COLUMNS),
             gauges: CsvTable::new(&gauge_columns(case)),
             forces: CsvTable::new(&force_columns(case)),
-            bodies: CsvTable::new(&body_columns(case)),
-            moving: case
-                .bodies
-                .iter()
-                .zip(&case.wall_names)
-                .filter(|(b, _)| b.is_some())
-                .map(|(_, n)| n.clone())
-                .collect(),
+            bodies: CsvTable::new(&body_columns(case.dimension, &layout)),
+            layout,
             flow: (case.inflow.is_some() || case.outflow.is_some())
                 .then(|| CsvTable::new(&crate::scenario::flow::COLUMNS)),
             counters: Counters {
@@ -204,7 +200,7 @@ impl Outputs {
             (dir.join("gauges.csv"), &self.gauges),
             (dir.join("forces.csv"), &self.forces),
         ];
-        if self.bodies.header().len() > 1 {
+        if !self.layout.is_empty() {
             files.push((dir.join("bodies.csv"), &self.bodies));
         }
         files.extend(self.flow.iter().map(|t| (dir.join("flow.csv"), t)));
@@ -215,7 +211,7 @@ impl Outputs {
     /// lists its surfaces at the fluid's frame times.
     pub fn flush(&self, dir: &Path) -> Result<(), IoError> {
         self.pvd.write(&dir.join("fluid.pvd"))?;
-        for body in &self.moving {
+        for (body, _) in &self.layout {
             let mut pvd = PvdCollection::new();
             for (k, (t, _)) in self.pvd.entries.iter().enumerate() {
                 pvd.push(*t, body_frame_name(body, k as u64));
@@ -261,8 +257,8 @@ impl Outputs {
         }
         self.gauges.push_row(&row);
         self.forces.push_row(&force_row(time, &sim.body_forces()));
-        if has_bodies(case) {
-            self.bodies.push_row(&body_row(case, sim));
+        if !self.layout.is_empty() {
+            self.bodies.push_row(&body_row(&self.layout, sim));
         }
         if let Some(flow) = &mut self.flow {
             flow.push_row(&crate::scenario::flow::row(&sim.par, &sim.state));
@@ -309,7 +305,7 @@ impl Outputs {
             forces,
             bodies,
             // From the case, not state.
-            moving: _,
+            layout: _,
             flow,
             counters,
         } = self;
@@ -379,7 +375,7 @@ impl Outputs {
             gauges,
             forces,
             bodies,
-            moving: fresh.moving,
+            layout: fresh.layout,
             flow,
             counters,
         })
