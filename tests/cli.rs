@@ -781,7 +781,7 @@ fn fixed_time_step_above_the_limit_is_warned_once() {
     assert_eq!(warnings.len(), 1, "{above}");
     assert!(
         warnings[0].contains(
-            "warning: step 1: the fixed Δt 5.000e-2 s exceeds the stability limit 1.000e-2 s"
+            "warning: step 1: the fixed Δt 5.000e-2 s exceeds the adaptive limit 1.000e-2 s"
         ),
         "{above}"
     );

@@ -179,3 +179,25 @@ fn tank_2d_with_a_submerged_box_lid() {
         f[0]
     );
 }
+
+/// The 15 m storage of the wash-out scenarios (issue 8's extreme water column) at the
+/// scenarios' d₀ = 0.2 m (H/d₀ = 75), 2 m wide, for 2000 steps (20 s at the largest Δt,
+/// 0.01 s): the same criteria as the 1 m tank, so at 15 × the pressure (1.5·10⁵ Pa at the
+/// bottom) the solve's relative tolerance and the Neumann jump must still hold hydrostatics.
+#[test]
+fn tank_2d_fifteen_metres_deep() {
+    let case = common::case(
+        "hydrostatic_2d.yaml",
+        &[
+            "resolution.d0=0.2",
+            "fluid.regions[0].max=[2.0, 15.0]",
+            "walls[0].tank.max=[2.0, 16.0]",
+            "domain.min=[-1.0, -1.0]",
+            "domain.max=[3.0, 17.0]",
+            "output.gauges=[]",
+        ],
+    );
+    let (s, sim) = run_still::<2>(&case, 2000);
+    assert!((sim.state.fluid.pos.iter().map(|x| x[1]).fold(0.0, f64::max) - 14.9).abs() < 0.2);
+    assert_still("15 m column", &s);
+}

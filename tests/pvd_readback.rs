@@ -3,8 +3,9 @@
 //! `vtkXMLPolyDataReader` for a body's surfaces (`python3 -m pip install meshio numpy vtk`, as
 //! `.ci/run` does; a missing reader fails the test). The frames must be the ones the case
 //! asks for — one at t = 0 and one at the first step at or after each multiple of
-//! `output.frame_interval` up to the end — with the fluid's fields on every point, and a moving
-//! body's surface (`<body>.pvd`) at the same times.
+//! `output.frame_interval` up to the end — with the fluid's fields on every point, and in a
+//! case with a moving body its surface (`<body>.pvd`) and every wall particle (`walls.pvd`,
+//! the body's moving, the fixed walls' not) at the same times.
 
 mod common;
 
@@ -45,7 +46,23 @@ for s in sets:
         assert abs(m.points[:, 1]).max() == 0.0, "a 2D case lives in the x-z plane"
     ids = np.asarray(m.point_data["id"]).ravel()
     assert len(set(ids.tolist())) == n, "particle ids are not unique"
-for body in sys.argv[6:]:
+bodies = [a.split(":") for a in sys.argv[6:]]
+if bodies:
+    w = ET.parse(os.path.join(os.path.dirname(pvd), "walls.pvd")).getroot().find("Collection").findall("DataSet")
+    assert [float(s.get("timestep")) for s in w] == times, "walls.pvd"
+    frames = [meshio.read(os.path.join(os.path.dirname(pvd), s.get("file"))) for s in w]
+    for m in frames:
+        assert m.points.shape == frames[0].points.shape, "walls frames differ in size"
+        for name, comps in {"normal": 3, "distance": 1, "pressure": 1, "velocity": 3, "solid": 1, "side": 1}.items():
+            a = np.asarray(m.point_data[name])
+            assert a.shape[0] == m.points.shape[0] and a.size // a.shape[0] == comps, (name, a.shape)
+    solid = np.asarray(frames[0].point_data["solid"]).ravel()
+    moved = np.abs(frames[-1].points - frames[0].points).max(axis=1)
+    for _, k in bodies:
+        on = solid == int(k)
+        assert on.any() and moved[on].max() > 0.0, f"the wall particles of solid {k} do not move"
+    assert moved[~np.isin(solid, [int(k) for _, k in bodies])].max() == 0.0, "a fixed wall moved"
+for body, _ in bodies:
     b = ET.parse(os.path.join(os.path.dirname(pvd), body + ".pvd")).getroot().find("Collection").findall("DataSet")
     assert [float(s.get("timestep")) for s in b] == times, body
     import vtk
@@ -57,7 +74,7 @@ for body in sys.argv[6:]:
         poly = r.GetOutput()
         assert poly.GetNumberOfPolys() > 0, s.get("file")
         assert poly.GetCellData().GetArray("normal") is not None, s.get("file")
-print(json.dumps({"frames": len(sets), "points": n0, "times": times, "bodies": sys.argv[6:]}))
+print(json.dumps({"frames": len(sets), "points": n0, "times": times, "bodies": bodies}))
 "#;
 
 fn read_back(
@@ -113,8 +130,9 @@ fn simulate_and_read_back(case: &str, tag: &str, sets: &[&str], interval: f64, e
         .bodies
         .iter()
         .zip(&c.wall_names)
-        .filter(|(b, _)| b.is_some())
-        .map(|(_, n)| n.clone())
+        .enumerate()
+        .filter(|(_, (b, _))| b.is_some())
+        .map(|(k, (_, n))| format!("{n}:{k}"))
         .collect();
     let report = read_back(
         &stage.join("fluid.pvd"),
@@ -151,13 +169,17 @@ fn fluid_pvd_of_a_3d_run_reads_back_with_meshio() {
 }
 
 /// A moving body's `<body>.pvd`: its surfaces at the fluid's frame times, triangles with
-/// their normals.
+/// their normals; `walls.pvd`: the wall particles with the body's in its pose.
 #[test]
 fn a_moving_body_pvd_reads_back_with_meshio() {
+    // Spun about its pivot, so that its wall particles move from frame to frame.
     simulate_and_read_back(
-        "anchored_box_2d.yaml",
+        "pivoted_box_2d.yaml",
         "pvdbody",
-        &["resolution.d0=0.04"],
+        &[
+            "resolution.d0=0.02",
+            "walls[1].body.angular_velocity=[0,0.5,0]",
+        ],
         0.02,
         0.06,
     );

@@ -192,7 +192,11 @@ pub fn bounds(
     Ok((lo, hi))
 }
 
-/// `walls[i].name` or `wall<i>`, unique among the walls.
+/// Names of the simulate stage's own particle files (`fluid.pvd`, `walls.pvd`, `markers.vtu`):
+/// a body named so would write its surfaces over them.
+const RESERVED_NAMES: [&str; 3] = ["fluid", "walls", "markers"];
+
+/// `walls[i].name` or `wall<i>`, unique among the walls and not one of [`RESERVED_NAMES`].
 fn wall_names(raw: &[raw::Wall], path: &YamlPath) -> Checked<Vec<String>> {
     let mut seen = HashSet::new();
     let mut names = Vec::with_capacity(raw.len());
@@ -202,6 +206,15 @@ fn wall_names(raw: &[raw::Wall], path: &YamlPath) -> Checked<Vec<String>> {
             Some(given) => name(given, &path)?,
             None => format!("wall{i}"),
         };
+        if RESERVED_NAMES.contains(&name.as_str()) {
+            return Err(Issue::new(
+                &path,
+                format!(
+                    "expected a name other than {}, the simulate stage's own files, got \"{name}\"",
+                    RESERVED_NAMES.join(", ")
+                ),
+            ));
+        }
         if !seen.insert(name.clone()) {
             return Err(Issue::new(
                 &path,

@@ -1,18 +1,30 @@
 //! Blow-up detection: NaN, particles leaving the domain, density error or speed beyond their
-//! bounds stop the run with the step, the quantity and the probable cause.
+//! bounds, or a fixed Δt beyond the measured Courant limit, stop the run with the step, the
+//! quantity and the probable cause.
 
 use super::{Params, State};
 use crate::Vector;
 
 #[derive(Debug, thiserror::Error)]
-#[error("blow-up at step {step} (t = {time:.6} s): {quantity}: {detail}. Probable cause: {cause}")]
+#[error("{event} at step {step} (t = {time:.6} s): {quantity}: {detail}. Probable cause: {cause}")]
 pub struct BlowUpError {
+    /// [`BLOW_UP`], or [`STOPPED`] for a run stopped before its parameters blow it up.
+    pub event: &'static str,
     pub step: u64,
     pub time: f64,
     pub quantity: String,
     pub detail: String,
     pub cause: String,
 }
+
+pub const BLOW_UP: &str = "blow-up";
+pub const STOPPED: &str = "stopped before a blow-up";
+
+/// The largest Courant number Δt·U_max/h a fixed Δt may reach. Measured on dam_break_2d
+/// (VALIDATION.md, "Stability at the extremes"): the lowest step Courant number of a run that
+/// blew up was 1.06 (adaptive, cfl = 1, d₀ = 0.02) and 1.26 (fixed Δt 0.0125 s, d₀ = 0.04);
+/// every run whose steps stayed at or below 1.0 finished.
+pub const FIXED_DT_COURANT_BREAK: f64 = 1.0;
 
 fn first_bad<const D: usize>(v: &[Vector<D>]) -> Option<usize> {
     v.iter().position(|x| !x.iter().all(|c| c.is_finite()))
@@ -26,6 +38,7 @@ pub fn check<const D: usize>(
     u_max: f64,
 ) -> Result<(), BlowUpError> {
     let fail = |quantity: &str, detail: String, cause: &str| BlowUpError {
+        event: BLOW_UP,
         step: st.step,
         time: st.time,
         quantity: quantity.into(),
@@ -75,6 +88,29 @@ pub fn check<const D: usize>(
             "compression the pressure solve does not remove: α too small, the solver \
              tolerance too loose, or Δt too large",
         ));
+    }
+    if let Some(dt) = par.time_step.fixed {
+        let courant = dt * u_max / par.kernel.h;
+        if courant > FIXED_DT_COURANT_BREAK {
+            return Err(BlowUpError {
+                event: STOPPED,
+                ..fail(
+                    "time step",
+                    format!(
+                        "the fixed Δt {dt:.3e} s gives a Courant number Δt·U_max/h = {courant:.3} \
+                     (U_max = {u_max:.3} m/s, h = {:.4} m) for the next step, above \
+                     {FIXED_DT_COURANT_BREAK}, where dam-break runs were measured to break \
+                     (VALIDATION.md, \"Stability at the extremes\")",
+                        par.kernel.h
+                    ),
+                    &format!(
+                        "simulate.time_step.fixed is too large for this flow: lower it to at most \
+                     {:.3e} s, or leave it out for the adaptive Δt",
+                        FIXED_DT_COURANT_BREAK * par.kernel.h / u_max
+                    ),
+                )
+            });
+        }
     }
     if u_max > par.blow_up.max_speed {
         return Err(fail(

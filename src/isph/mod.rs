@@ -20,7 +20,7 @@ mod timestep;
 pub use coupler::Coupler;
 pub use density::density_and_surface;
 pub use forces::{moment, wall_forces, WallForce};
-pub use health::BlowUpError;
+pub use health::{BlowUpError, FIXED_DT_COURANT_BREAK};
 pub use neighborhood::Neighborhood;
 pub use params::{lattice_kernel_sum, GradientForm, Params};
 pub use state::State;

@@ -228,6 +228,7 @@ pub fn step<const D: usize>(
     health::check(par, st, density_error, u_max)?;
     if !solve.residual.is_finite() {
         return Err(BlowUpError {
+            event: health::BLOW_UP,
             step: st.step,
             time: st.time,
             quantity: "pressure solve".into(),

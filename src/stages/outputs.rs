@@ -148,16 +148,13 @@ pub fn frame_name(k: u64) -> String {
     format!("fluid_{k:06}.vtu")
 }
 
-/// The frame index of a frame file: `fluid_<k>.vtu`, or a moving body's `<body>_<k>.vtp`
-/// (six digits).
+/// The frame index of a frame file: `fluid_<k>.vtu`, the wall particles' `walls_<k>.vtu`
+/// (a case with moving bodies), or a moving body's `<body>_<k>.vtp` (six digits).
 pub fn frame_index(name: &str) -> Option<u64> {
-    if let Some(k) = name
-        .strip_prefix("fluid_")
-        .and_then(|r| r.strip_suffix(".vtu"))
-    {
-        return k.parse().ok();
-    }
-    let (_, k) = name.strip_suffix(".vtp")?.rsplit_once('_')?;
+    let stem = name
+        .strip_suffix(".vtu")
+        .or_else(|| name.strip_suffix(".vtp"))?;
+    let (_, k) = stem.rsplit_once('_')?;
     (k.len() == 6 && k.bytes().all(|b| b.is_ascii_digit()))
         .then(|| k.parse().ok())
         .flatten()
@@ -166,6 +163,20 @@ pub fn frame_index(name: &str) -> Option<u64> {
 /// A moving body's frame file: `<body>_<k>.vtp`, the same k as the fluid's frame.
 fn body_frame_name(body: &str, k: u64) -> String {
     format!("{body}_{k:06}.vtp")
+}
+
+/// The wall particles' frame file of a case with moving bodies, the same k as the fluid's.
+fn walls_frame_name(k: u64) -> String {
+    format!("walls_{k:06}.vtu")
+}
+
+/// A collection of `name(k)` at the fluid's frame times.
+fn collection(fluid: &PvdCollection, name: impl Fn(u64) -> String) -> PvdCollection {
+    let mut pvd = PvdCollection::new();
+    for (k, (t, _)) in fluid.entries.iter().enumerate() {
+        pvd.push(*t, name(k as u64));
+    }
+    pvd
 }
 
 impl Outputs {
@@ -207,16 +218,17 @@ impl Outputs {
         files
     }
 
-    /// Rewrite the frame lists and the tables (each atomically). A moving body's `<body>.pvd`
-    /// lists its surfaces at the fluid's frame times.
+    /// Rewrite the frame lists and the tables (each atomically). In a case with moving bodies,
+    /// `walls.pvd` lists the wall particles and each body's `<body>.pvd` its surfaces, at the
+    /// fluid's frame times.
     pub fn flush(&self, dir: &Path) -> Result<(), IoError> {
         self.pvd.write(&dir.join("fluid.pvd"))?;
+        if !self.layout.is_empty() {
+            collection(&self.pvd, walls_frame_name).write(&dir.join("walls.pvd"))?;
+        }
         for (body, _) in &self.layout {
-            let mut pvd = PvdCollection::new();
-            for (k, (t, _)) in self.pvd.entries.iter().enumerate() {
-                pvd.push(*t, body_frame_name(body, k as u64));
-            }
-            pvd.write(&dir.join(format!("{body}.pvd")))?;
+            collection(&self.pvd, |k| body_frame_name(body, k))
+                .write(&dir.join(format!("{body}.pvd")))?;
         }
         for (path, table) in self.files(dir) {
             table.write(&path)?;
@@ -280,6 +292,12 @@ impl Outputs {
         let time = sim.state.time;
         let name = frame_name(self.counters.frame);
         io::write_vtu(&dir.join(&name), &sim.state.fluid.point_cloud())?;
+        if !self.layout.is_empty() {
+            io::write_vtu(
+                &dir.join(walls_frame_name(self.counters.frame)),
+                &sim.state.walls.point_cloud(),
+            )?;
+        }
         for (solid, surface) in sim.coupling.surfaces(&sim.state.bodies) {
             let body = &case.wall_names[solid as usize];
             io::write_vtp(
@@ -395,5 +413,8 @@ mod tests {
         assert_eq!(body_frame_name("box", 12), "box_000012.vtp");
         assert_eq!(frame_index("box_000012.vtp"), Some(12));
         assert_eq!(frame_index("surface_1.vtp"), None);
+        assert_eq!(walls_frame_name(3), "walls_000003.vtu");
+        assert_eq!(frame_index("walls_000003.vtu"), Some(3));
+        assert_eq!(frame_index("walls.vtu"), None);
     }
 }

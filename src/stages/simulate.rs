@@ -1,9 +1,11 @@
 //! The simulate stage: runs the ISPH wash-out of a case and writes, under
 //! `outputs/<case>/simulate/`: `fluid.pvd` + `fluid_NNNNNN.vtu` frames, `walls.vtu` and
-//! `markers.vtu` once, `solver.csv`, `gauges.csv`, `forces.csv`, `flow.csv` (a case with an
-//! inflow or outflow), `stage.json`, and the
-//! checkpoints `checkpoint.bin` / `checkpoint.prev.bin` (see `io::checkpoint`). It starts from
-//! the voxelize stage's particle file when that is usable (see [`super::handoff`]).
+//! `markers.vtu` once (at the start); in a case with moving bodies also `walls.pvd` +
+//! `walls_NNNNNN.vtu` (every wall particle at each frame) and `<body>.pvd` +
+//! `<body>_NNNNNN.vtp`; `solver.csv`, `gauges.csv`, `forces.csv`, `flow.csv` (a case with an
+//! inflow or outflow), `stage.json`, and the checkpoints `checkpoint.bin` /
+//! `checkpoint.prev.bin` (see `io::checkpoint`). It starts from the voxelize stage's particle
+//! file when that is usable (see [`super::handoff`]).
 
 use super::outputs::{frame_index, Outputs};
 use super::restart;
@@ -159,8 +161,8 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
             if fixed > rep.dt_limit && !out.counters.warned_fixed {
                 out.counters.warned_fixed = true;
                 warn(&bar, opt.progress, format!(
-                    "warning: step {}: the fixed Δt {fixed:.3e} s exceeds the stability limit {:.3e} s (CFL/viscous/force)",
-                    sim.state.step, rep.dt_limit
+                    "warning: step {}: the fixed Δt {fixed:.3e} s exceeds the adaptive limit {:.3e} s (CFL/viscous/force); the run stops if Δt·U_max/h exceeds {}",
+                    sim.state.step, rep.dt_limit, crate::isph::FIXED_DT_COURANT_BREAK
                 ));
             }
         }

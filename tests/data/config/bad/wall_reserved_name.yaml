@@ -1,0 +1,15 @@
+version: 1
+case: bad
+dimension: 2
+fluid:
+  regions:
+    - min: [0.0, 0.0]
+      max: [1.0, 1.0]
+walls:
+  - tank: { min: [-0.1, -0.1], max: [2, 2] }
+  - name: walls
+    box: { min: [1.2, 0.2], max: [1.4, 0.4] }
+resolution:
+  d0: 0.02
+simulate:
+  end_time: 1.0

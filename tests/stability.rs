@@ -1,0 +1,145 @@
+//! Stability at the extremes of Δt (issue 8), on the dam break at d₀ = 0.04 (h = 0.06 m) to
+//! its end, t = 0.68 s, through the impact on the far wall. The CFL limit of the issue is the
+//! adaptive Δt's, 0.25 h/U with U = √(2 g H) = 6.26 m/s, the column's free-fall speed: 2.4 ms.
+//! - Adaptive Δt at 1× and 2× that limit (`cfl` 0.25 and 0.5) must finish; at cfl = 1 the
+//!   impact blows the run up, which must be reported as such, not run on into NaN.
+//! - A fixed Δt at 1× finishes; at 2× and 5× the run must stop with a message that names
+//!   `simulate.time_step.fixed`, before a step whose Courant number Δt·U_max/h exceeds 1, the
+//!   value where the measured runs broke (`FIXED_DT_COURANT_BREAK`, VALIDATION.md).
+//!
+//! Every run's tables must hold finite numbers only, and its frames stay readable.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use washout::io::{read_csv, read_pvd, read_vtu};
+
+const LIMIT: f64 = 0.0024;
+
+struct Run {
+    out: Output,
+    stage: PathBuf,
+}
+
+fn dam_break(tag: &str, set: &str) -> Run {
+    let dir = common::temp_dir(tag);
+    let out = Command::new(common::exe())
+        .arg("--out")
+        .arg(&dir)
+        .args(["-q", "simulate"])
+        .arg(common::root().join("cases/dam_break_2d.yaml"))
+        .args(["--set", "resolution.d0=0.04", "--set", set])
+        .output()
+        .unwrap();
+    Run {
+        out,
+        stage: dir.join("dam_break_2d/simulate"),
+    }
+}
+
+fn stderr(run: &Run) -> String {
+    String::from_utf8_lossy(&run.out.stderr).into_owned()
+}
+
+/// The solver.csv rows (all finite), and every listed frame readable.
+fn checked_rows(run: &Run) -> (Vec<String>, Vec<Vec<f64>>) {
+    let (header, rows) = read_csv(&run.stage.join("solver.csv")).unwrap();
+    assert!(
+        rows.iter().flatten().all(|v| v.is_finite()),
+        "a non-finite value in {}",
+        run.stage.join("solver.csv").display()
+    );
+    for table in ["gauges.csv", "forces.csv"] {
+        let (_, r) = read_csv(&run.stage.join(table)).unwrap();
+        assert!(r.iter().flatten().all(|v| v.is_finite()), "{table}");
+    }
+    for (_, file) in read_pvd(&run.stage.join("fluid.pvd")).unwrap() {
+        read_vtu(&run.stage.join(file)).unwrap();
+    }
+    (header, rows)
+}
+
+fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let k = header.iter().position(|h| h == name).unwrap();
+    rows.iter().map(|r| r[k]).collect()
+}
+
+fn finishes(run: &Run) -> Vec<Vec<f64>> {
+    assert!(run.out.status.success(), "{}", stderr(run));
+    let (header, rows) = checked_rows(run);
+    let t = column(&header, &rows, "t");
+    assert!(*t.last().unwrap() >= 0.68 - 1e-9);
+    rows
+}
+
+/// Exit 3 with `event`, and the Courant number Δt·U_max/h of every step taken.
+fn stops(run: &Run, event: &str) -> (String, Vec<f64>) {
+    let msg = stderr(run);
+    assert_eq!(run.out.status.code(), Some(3), "{msg}");
+    assert!(msg.contains(&format!("error: {event} at step")), "{msg}");
+    assert!(
+        !run.stage.join("stage.json").exists(),
+        "a stopped stage is not complete"
+    );
+    let (header, rows) = checked_rows(run);
+    let (dt, u) = (
+        column(&header, &rows, "dt"),
+        column(&header, &rows, "u_max"),
+    );
+    let courant = dt.iter().zip(&u).map(|(dt, u)| dt * u / 0.06).collect();
+    (msg, courant)
+}
+
+fn stopped_by_the_courant_limit(run: &Run, dt: f64) {
+    let (msg, courant) = stops(run, "stopped before a blow-up");
+    assert!(msg.contains("time step"), "{msg}");
+    assert!(msg.contains("simulate.time_step.fixed"), "{msg}");
+    assert!(msg.contains(&format!("fixed Δt {dt:.3e} s")), "{msg}");
+    // Stopped after the step whose end velocity would put the next step above the limit: that
+    // step's row is not written (solver.csv holds the steps before it), all of which were
+    // within the limit.
+    let stated: f64 = msg
+        .split("Δt·U_max/h = ")
+        .nth(1)
+        .and_then(|r| r.split_whitespace().next())
+        .and_then(|c| c.parse().ok())
+        .unwrap_or_else(|| panic!("no Courant number in {msg}"));
+    assert!(stated > 1.0, "{msg}");
+    assert!(courant.iter().all(|&c| c <= 1.0), "{courant:?}");
+}
+
+fn out_dir(run: &Run) -> &Path {
+    run.stage.parent().unwrap().parent().unwrap()
+}
+
+#[test]
+fn adaptive_time_step_holds_at_one_and_two_times_the_cfl_limit() {
+    for (cfl, tag) in [(0.25, "stab-cfl1"), (0.5, "stab-cfl2")] {
+        let run = dam_break(tag, &format!("simulate.time_step.cfl={cfl}"));
+        let rows = finishes(&run);
+        eprintln!("cfl = {cfl}: {} steps", rows.len());
+        std::fs::remove_dir_all(out_dir(&run)).ok();
+    }
+}
+
+#[test]
+fn adaptive_time_step_at_four_times_the_cfl_limit_is_reported_at_the_impact() {
+    let run = dam_break("stab-cfl4", "simulate.time_step.cfl=1.0");
+    let (msg, _) = stops(&run, "blow-up");
+    assert!(msg.contains("density error"), "{msg}");
+    std::fs::remove_dir_all(out_dir(&run)).ok();
+}
+
+#[test]
+fn fixed_time_step_at_one_two_and_five_times_the_cfl_limit() {
+    let run = dam_break("stab-fix1", &format!("simulate.time_step.fixed={LIMIT}"));
+    finishes(&run);
+    std::fs::remove_dir_all(out_dir(&run)).ok();
+    for (k, tag) in [(2.0, "stab-fix2"), (5.0, "stab-fix5")] {
+        let dt = k * LIMIT;
+        let run = dam_break(tag, &format!("simulate.time_step.fixed={dt}"));
+        stopped_by_the_courant_limit(&run, dt);
+        std::fs::remove_dir_all(out_dir(&run)).ok();
+    }
+}
