@@ -182,6 +182,7 @@ pub(crate) fn simulate_stage_in(
         "fluid_particles": s.fluid, "wall_particles": s.walls, "frames": s.frames,
         "mean_solver_iterations": s.mean_iterations, "unconverged_solves": s.unconverged_solves,
         "threads": rayon::current_num_threads(),
+        "peak_memory_mb": crate::bench::peak_mb(),
     });
     stages::mark_complete(dir, hash, run)?;
     if !cli.quiet {

@@ -20,7 +20,7 @@ pub struct Sample {
 }
 
 /// Peak resident memory of the process in MB (VmHWM), reset before each run where Linux allows.
-fn peak_mb() -> f64 {
+pub fn peak_mb() -> f64 {
     std::fs::read_to_string("/proc/self/status")
         .ok()
         .and_then(|s| {

@@ -7,7 +7,7 @@ use crate::analysis::{fit_hydrostatic, jitter, mean_height};
 use crate::config::model::{Case, Relaxation};
 use crate::simulation::Simulation;
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Trial {
     pub alpha: f64,
     /// Change of the column height 2Δz̄ in units of d₀ (compression shows as a drop).
@@ -17,7 +17,8 @@ pub struct Trial {
     pub slope_ratio: f64,
     /// Mean of |ρ*/ρ_ref − 1| at the end.
     pub density_error: f64,
-    pub blew_up: bool,
+    /// The step and the quantity of a blow-up that ended the trial early.
+    pub blew_up: Option<(u64, String)>,
 }
 
 pub fn trial<const D: usize>(case: &Case, alpha: f64, steps: u64) -> anyhow::Result<Trial> {
@@ -28,12 +29,12 @@ pub fn trial<const D: usize>(case: &Case, alpha: f64, steps: u64) -> anyhow::Res
     jitter(&mut sim, amplitude, 0x5eed);
     let h0 = mean_height(&sim);
     let mut density_error = 0.0;
-    let mut blew_up = false;
+    let mut blew_up = None;
     for _ in 0..steps {
         match sim.step() {
             Ok(r) => density_error = r.density_error,
-            Err(_) => {
-                blew_up = true;
+            Err(e) => {
+                blew_up = Some((e.step, e.quantity));
                 break;
             }
         }
@@ -52,15 +53,17 @@ pub fn trial<const D: usize>(case: &Case, alpha: f64, steps: u64) -> anyhow::Res
 /// The recommended α: the least pressure noise among the trials whose drift stays within
 /// 0.1 d₀; failing that, the least drift.
 pub fn recommend(trials: &[Trial]) -> Option<Trial> {
-    let ok = trials.iter().filter(|t| !t.blew_up && t.drift.abs() <= 0.1);
+    let ok = trials
+        .iter()
+        .filter(|t| t.blew_up.is_none() && t.drift.abs() <= 0.1);
     ok.min_by(|a, b| a.noise.total_cmp(&b.noise))
-        .copied()
+        .cloned()
         .or_else(|| {
             trials
                 .iter()
-                .filter(|t| !t.blew_up)
+                .filter(|t| t.blew_up.is_none())
                 .min_by(|a, b| a.drift.abs().total_cmp(&b.drift.abs()))
-                .copied()
+                .cloned()
         })
 }
 
@@ -91,7 +94,10 @@ pub fn run<const D: usize>(
             t.noise,
             t.slope_ratio,
             t.density_error,
-            if t.blew_up { "  (blew up)" } else { "" }
+            match &t.blew_up {
+                Some((step, quantity)) => format!("  (blew up at step {step}: {quantity})"),
+                None => String::new(),
+            }
         ));
         trials.push(t);
     }

@@ -9,6 +9,7 @@ pub mod calibrate;
 pub mod check;
 pub mod cli;
 pub mod config;
+pub mod cost;
 pub mod coupling;
 pub mod design;
 pub mod forces;

@@ -25,4 +25,4 @@ pub use neighborhood::Neighborhood;
 pub use params::{lattice_kernel_sum, GradientForm, Params};
 pub use state::State;
 pub use step::{step, PhaseTimes, StepReport};
-pub use timestep::initial_dt;
+pub use timestep::{initial_dt, limit as timestep_limit};

@@ -1,0 +1,177 @@
+//! What a run will cost, before it runs (`washout check`, issue 8): steps, pressure-solve
+//! iterations, wall time and memory. The wall time is measured, not guessed: a few steps of
+//! the scene are timed on this machine and its threads (with the driver's probes), then scaled
+//! by the estimated steps and by how much dearer a step gets when the water flows (more solve
+//! iterations, an inflow's particles). Checked against the runs of every case in VALIDATION.md
+//! ("Cost estimate").
+
+use crate::config::model::Case;
+use crate::simulation::Simulation;
+use crate::Vector;
+use std::collections::HashMap;
+use std::time::Instant;
+
+/// The relative cost of a particle-step: `BASE + PER_ITERATION` × the solve's iterations, in
+/// µs on 2 threads, fitted to the dam break at d₀ = 0.04 and 0.02 (6.0 and 8.0 µs at 14.5 and
+/// 24.8 iterations, BENCHMARKS.md). Only the ratio matters: it scales the measured step.
+const BASE: f64 = 3.2;
+const PER_ITERATION: f64 = 0.19;
+/// BiCGSTAB–ILU(0) iterations of a flowing case ≈ this × N_fluid^(1/D), particles across the
+/// water (dam break: 14.5 / 24.8 / 46 at 35 / 71 / 141 across; bore: 11.9 / 20.9 at 39 / 71;
+/// surge: 37 a solve at 114).
+const ITERATIONS_PER_ACROSS: f64 = 0.35;
+/// Steps timed (after one untimed step that warms the caches and the solver).
+const TIMED_STEPS: usize = 2;
+/// Bytes of the process before any particle (binary, thread pool, tables): the still tank's
+/// 11.5 MB peak less its 1254 particles.
+const BASE_BYTES: f64 = 8.5e6;
+
+#[derive(Debug, Clone)]
+pub struct Estimate {
+    pub particles: usize,
+    /// Mean neighbours of a fluid particle at the start.
+    pub neighbours: f64,
+    /// The particles an inflow adds by the end (before the outflow deletes any).
+    pub inflow_particles: f64,
+    /// The speed the Δt limit is taken at: the initial velocity plus the free fall over the
+    /// tallest lateral free face of the water (zero for water at rest against walls).
+    pub speed: f64,
+    pub dt: f64,
+    pub steps: f64,
+    pub iterations: f64,
+    /// The wall time of a step as timed at the start, and the steps timed (0 when a timed step
+    /// failed: the estimate is then the particle count × [`BASE`] µs a step).
+    pub step_seconds: f64,
+    pub timed_steps: usize,
+    pub wall_seconds: f64,
+    pub memory_mb: f64,
+}
+
+/// Bytes per particle held by the solver: state; two neighbour lists whose pairs hold an index
+/// and the kernel value and gradient (D + 1 numbers); the matrix row and its ILU(0) factor;
+/// the solver's vectors. Checked against the peak resident memory of the cases' runs
+/// (2000–2300 B a particle in 2D, VALIDATION.md).
+fn bytes_per_particle(dim: usize, neighbors: f64) -> f64 {
+    let state = (4 * dim + 4) as f64 * 8.0;
+    let lists = 2.0 * neighbors * (4.0 + (dim + 1) as f64 * 8.0);
+    let matrix = 2.0 * neighbors * 12.0;
+    let solver = 10.0 * 8.0;
+    state + lists + matrix + solver
+}
+
+/// Height of the tallest lateral free face of the initial water: the vertical extent of the
+/// fluid particles with no fluid or wall particle one d₀ beside them horizontally (a dam-break
+/// column's side, a storage's front), plus d₀. Water that touches walls on every side has none.
+pub fn free_face_height<const D: usize>(sim: &Simulation<D>) -> f64 {
+    let d0 = sim.par.d0;
+    let key = |x: &Vector<D>| -> [i64; 3] {
+        let mut k = [0; 3];
+        for (a, c) in k.iter_mut().zip(x.iter()) {
+            *a = (c / d0).floor() as i64;
+        }
+        k
+    };
+    let (fluid, walls) = (&sim.state.fluid.pos, &sim.state.walls.pos);
+    let mut cells: HashMap<[i64; 3], Vec<Vector<D>>> = HashMap::new();
+    for x in fluid.iter().chain(walls.iter()) {
+        cells.entry(key(x)).or_default().push(*x);
+    }
+    let occupied = |p: &Vector<D>| {
+        let c = key(p);
+        let reach = |k: usize| if k < D { -1..=1 } else { 0..=0 };
+        reach(0).any(|i| {
+            reach(1).any(|j| {
+                reach(2).any(|l| {
+                    cells
+                        .get(&[c[0] + i, c[1] + j, c[2] + l])
+                        .is_some_and(|v| v.iter().any(|y| (y - p).norm() < 0.5 * d0))
+                })
+            })
+        })
+    };
+    let z = D - 1;
+    let (lo, hi) = fluid
+        .iter()
+        .filter(|x| {
+            (0..z).any(|k| {
+                [-1.0, 1.0].iter().any(|s| {
+                    let mut p = **x;
+                    p[k] += s * d0;
+                    !occupied(&p)
+                })
+            })
+        })
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x[z]), b.max(x[z]))
+        });
+    if hi >= lo {
+        hi - lo + d0
+    } else {
+        0.0
+    }
+}
+
+/// Time [`TIMED_STEPS`] steps of `sim` (after one more), with the driver's probes: the mean
+/// wall time and solve iterations of a step, or `None` if a step fails.
+fn time_steps<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Option<(f64, f64)> {
+    let mut probes = crate::stages::outputs::Outputs::new(case);
+    sim.step().ok()?;
+    let clock = Instant::now();
+    let mut iterations = 0;
+    for _ in 0..TIMED_STEPS {
+        iterations += sim.step().ok()?.iterations;
+        probes.probe(case, sim);
+    }
+    let n = TIMED_STEPS as f64;
+    Some((clock.elapsed().as_secs_f64() / n, iterations as f64 / n))
+}
+
+/// The estimate for `sim` as set up, to the case's end time. Steps `sim` (it is spent).
+pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimate {
+    let par = &sim.par;
+    let end_time = case.simulate.end_time;
+    let nf = sim.state.fluid.len();
+    let particles = nf + sim.state.walls.len();
+    let g = par.accel.norm();
+    let inflow = par.inflow.as_ref().map_or(0.0, |b| b.velocity.norm());
+    let inflow_particles = par.inflow.as_ref().map_or(0.0, |b| {
+        b.layer.len() as f64 * b.velocity.norm() / par.d0 * end_time
+    });
+    let speed = sim.state.fluid.max_speed().max(inflow) + (2.0 * g * free_face_height(sim)).sqrt();
+    let dt = par
+        .time_step
+        .fixed
+        .unwrap_or_else(|| crate::isph::timestep_limit(par, speed, par.nu, g));
+    let steps = (end_time / dt).ceil();
+    let nb = sim.neighborhood();
+    let mean_nb = nb.fluid.total_pairs() as f64 / nf.max(1) as f64;
+    let peak = particles as f64 + inflow_particles;
+    let memory_mb = (BASE_BYTES + bytes_per_particle(D, mean_nb) * peak) / 1e6;
+    // The run's mean particle count: an inflow's particles grow linearly with time.
+    let mean_fluid = nf as f64 + 0.5 * inflow_particles;
+    let mean_particles = particles as f64 + 0.5 * inflow_particles;
+    let (step_seconds, timed_iterations, timed_steps) = match time_steps(case, sim) {
+        Some((s, i)) => (s, i, TIMED_STEPS),
+        None => (particles as f64 * BASE * 1e-6, 0.0, 0),
+    };
+    let iterations = if speed > 0.0 {
+        (ITERATIONS_PER_ACROSS * mean_fluid.powf(1.0 / D as f64)).max(timed_iterations)
+    } else {
+        timed_iterations
+    };
+    let growth = mean_particles * (BASE + PER_ITERATION * iterations)
+        / (particles as f64 * (BASE + PER_ITERATION * timed_iterations));
+    Estimate {
+        particles,
+        neighbours: mean_nb,
+        inflow_particles,
+        speed,
+        dt,
+        steps,
+        iterations,
+        step_seconds,
+        timed_steps,
+        wall_seconds: steps * step_seconds * growth,
+        memory_mb,
+    }
+}
