@@ -21,7 +21,7 @@ pub fn exit_code(e: &anyhow::Error) -> i32 {
     } else if e.downcast_ref::<ConfigError>().is_some()
         || e.downcast_ref::<stages::post::PostStageError>().is_some()
         || e.downcast_ref::<crate::scenario::SetupError>().is_some()
-        || e.downcast_ref::<crate::study::run::StudyInputError>()
+        || e.downcast_ref::<crate::study::plan::StudyInputError>()
             .is_some()
         || e.downcast_ref::<crate::io::checkpoint::CheckpointError>()
             .is_some()
@@ -134,14 +134,8 @@ fn simulate_stage(case: &Case, out: &Path, cli: &Cli, resume: Resume) -> anyhow:
     simulate_stage_in(case, &dir, out, cli, resume)
 }
 
-/// The simulate stage of `case` into `dir` (the voxelize stage's particles from `out`).
-pub(crate) fn simulate_stage_in(
-    case: &Case,
-    dir: &Path,
-    out: &Path,
-    cli: &Cli,
-    resume: Resume,
-) -> anyhow::Result<()> {
+/// The simulate stage's input hash of `case` and where its particles come from.
+fn simulate_inputs(case: &Case, out: &Path) -> anyhow::Result<(u64, stages::handoff::Source)> {
     // Results are identical only for a fixed thread count, so it is an input of the stage.
     // When checkpoints are written does not change them, so it is not.
     let mut key = case.clone();
@@ -158,6 +152,23 @@ pub(crate) fn simulate_stage_in(
     let hash = stages::fnv1a(
         format!("{key:?}{}{threads}{from_file}", env!("CARGO_PKG_VERSION")).as_bytes(),
     );
+    Ok((hash, particles))
+}
+
+/// The input hash the simulate stage of `case` records (a study keys its blow-up records by it).
+pub(crate) fn simulate_hash(case: &Case, out: &Path) -> anyhow::Result<u64> {
+    Ok(simulate_inputs(case, out)?.0)
+}
+
+/// The simulate stage of `case` into `dir` (the voxelize stage's particles from `out`).
+pub(crate) fn simulate_stage_in(
+    case: &Case,
+    dir: &Path,
+    out: &Path,
+    cli: &Cli,
+    resume: Resume,
+) -> anyhow::Result<()> {
+    let (hash, particles) = simulate_inputs(case, out)?;
     if cli.verbose {
         println!("{}", particles.describe());
     }
@@ -168,7 +179,11 @@ pub(crate) fn simulate_stage_in(
         progress: !cli.quiet,
         verbose: cli.verbose,
         resume,
-        header: crate::io::checkpoint::Header::current(case.dimension, hash, threads),
+        header: crate::io::checkpoint::Header::current(
+            case.dimension,
+            hash,
+            rayon::current_num_threads(),
+        ),
         resume_command: resume_command(cli),
         particles,
     };
@@ -330,6 +345,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             rungs,
             target,
             budget,
+            sweep,
         } => {
             let opt = crate::study::run::Options {
                 d0: d0.clone(),
@@ -337,6 +353,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                 rungs: *rungs,
                 target: target.clone(),
                 budget: budget.clone(),
+                sweep: sweep.clone(),
             };
             crate::study::run::run(file, &overrides, &opt, &cli)
         }

@@ -67,18 +67,24 @@ pub enum Command {
         steps: Option<u64>,
     },
     /// Run a case over a ladder of particle spacings: study.csv, study.png, grid convergence
-    /// (GCI) and the spacing a target error or wall-time budget asks for.
+    /// (GCI) and the spacing a target error or wall-time budget asks for; or, with --sweep,
+    /// over the values of one parameter at one spacing.
     Study {
         file: PathBuf,
         /// Spacings d0 [m] (comma-separated; default: the case's d0 × ratio^k, k = rungs−1 … 0).
+        /// With --sweep, at most one.
         #[arg(long, value_delimiter = ',')]
         d0: Vec<f64>,
-        /// Refinement ratio between rungs (2 or 1.414).
-        #[arg(long, default_value_t = 2.0)]
-        ratio: f64,
-        /// Number of rungs of the default ladder (at least 3).
-        #[arg(long, default_value_t = 3)]
-        rungs: usize,
+        /// Refinement ratio between rungs (2 or 1.414; default 2).
+        #[arg(long)]
+        ratio: Option<f64>,
+        /// Number of rungs of the default ladder (at least 3; default 3).
+        #[arg(long)]
+        rungs: Option<usize>,
+        /// Sweep one case value instead of the spacing: PATH=v1,v2,… by its --set path, e.g.
+        /// simulate.time_step.cfl=0.125,0.25,0.5 (sweep_<PATH>.csv and .png; no GCI).
+        #[arg(long, value_name = "PATH=V1,V2,...")]
+        sweep: Option<String>,
         /// Target relative error, e.g. 5%: the cheapest spacing predicted under it.
         #[arg(long)]
         target: Option<String>,

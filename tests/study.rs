@@ -2,9 +2,12 @@
 //! Moyce (cases/dam_break_2d/reference/surge_front.csv) and the still tank's bottom pressure
 //! against hydrostatics. The table has a row per rung, the plot is a real PNG, convergence.csv
 //! holds the three rungs' GCI (or "not applicable" with the values), and a rerun skips the rungs
-//! that are complete with the same inputs and reruns only the one that is not.
+//! that are complete with the same inputs and reruns only the one that is not. Sweeps of one
+//! parameter (`--sweep`): study/sweep.rs.
 
 mod common;
+#[path = "study/sweep.rs"]
+mod sweep;
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -73,6 +76,8 @@ fn dam_break_study_writes_table_plot_and_convergence_and_resumes() {
     let mut row_errors = Vec::new();
     for (row, d0) in table.iter().zip(D0) {
         assert_eq!(num(row, "d0"), d0);
+        assert_eq!(row["parameter"], "resolution.d0");
+        assert_eq!(num(row, "setting"), d0);
         assert_eq!(row["quantity"], "surge_front_mean");
         let e = num(row, "error");
         assert!(e > 0.0 && e < 0.5, "d0 = {d0}: front error {e}");

@@ -14,6 +14,7 @@ pub mod report_sections;
 pub(crate) mod restart;
 pub mod simulate;
 pub mod study;
+pub mod study_blow_up;
 pub mod study_plot;
 pub mod study_quantities;
 pub mod study_recommendation;

@@ -420,7 +420,7 @@ pub fn case_file(doc: &mut Document, case: &Case, inputs: &Inputs) {
 #[cfg(test)]
 mod tests {
     use super::{convergence_blocks, sig, Block};
-    use crate::stages::study::{convergence_csv, Rung};
+    use crate::stages::study::{convergence_csv, Rung, Setting};
     use crate::stages::study_quantities::Measure;
 
     /// A study's convergence.csv of two quantities on d0 = 0.04, 0.02, 0.01: F_x = 100 + 4·10⁴
@@ -429,6 +429,7 @@ mod tests {
         let rungs: Vec<Rung> = [0.04, 0.02, 0.01]
             .iter()
             .map(|&d0: &f64| Rung {
+                setting: Setting::spacing(d0),
                 d0,
                 particles: 1,
                 steps: 1,
@@ -449,6 +450,7 @@ mod tests {
                         reference: String::new(),
                     },
                 ],
+                blow_up: None,
             })
             .collect();
         crate::io::parse_text_csv(&convergence_csv(&rungs)).unwrap()

@@ -1,18 +1,24 @@
-//! The study's files under `outputs/<case>/study/`: one folder per rung `d0_<value>/` holding
-//! that rung's `simulate/` and (with girder forces) `post/` stages, and
+//! The study's files under `outputs/<case>/study/`: one folder per point — a ladder rung
+//! `d0_<value>/` or a sweep point `<parameter>_<value>/` — holding that point's `simulate/` and
+//! (with girder forces) `post/` stages, and for the ladder
 //!
 //! - `study.csv`: per rung and quantity d₀, particles, steps, wall seconds, the value and its
 //!   relative error against the case's reference (stages::study_quantities);
 //! - `convergence.csv`: per quantity, the three finest rungs' grid convergence (study::gci);
 //! - `recommendation.csv`: the fitted error and wall-time laws and the spacing the target or
 //!   budget asks for (stages::study_recommendation, on study::recommend);
-//! - `study.png`: value and error against wall time and particle count (stages::study_plot).
+//! - `study.png`: value and error against wall time and particle count (stages::study_plot);
+//!
+//! for a sweep of parameter P, `sweep_<P>.csv` (the table of study.csv) and `sweep_<P>.png`
+//! (value and error against P and wall time), and no grid convergence or recommendation: those
+//! are estimates on the spacing alone, and the ladder's files stay as they were.
 
-use super::study_plot::plot;
+use super::study_plot::{plot, sweep_plot};
 use super::study_quantities::Measure;
 use super::study_recommendation::{recommendation, Requests};
 use crate::io::{number, text_csv, write_atomic, IoError};
 use crate::study::gci::{Triple, Verdict};
+use crate::study::sweep::SPACING;
 use std::path::{Path, PathBuf};
 
 pub const STUDY_CSV: &str = "study.csv";
@@ -25,20 +31,55 @@ pub fn study_dir(out_root: &Path, case: &str) -> PathBuf {
     super::stage_dir(out_root, case, "study")
 }
 
-/// The folder of the rung at spacing `d0`, and its simulate and post stage folders.
-pub fn rung_dirs(study: &Path, d0: f64) -> (PathBuf, PathBuf, PathBuf) {
-    let rung = study.join(format!("d0_{d0}"));
-    (rung.clone(), rung.join("simulate"), rung.join("post"))
+/// What a point of a study sets: a case value by its `--set` YAML path, and that value as
+/// given (a ladder rung: `resolution.d0` and its spacing).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    pub parameter: String,
+    pub value: String,
 }
 
-/// A rung as measured: its run (from the simulate stage's record) and quantities.
+impl Setting {
+    /// A rung of the spacing ladder.
+    pub fn spacing(d0: f64) -> Self {
+        Self {
+            parameter: SPACING.to_owned(),
+            value: format!("{d0}"),
+        }
+    }
+}
+
+/// The folder of a point (`d0_<v>` for a rung, `<parameter>_<v>` for a sweep point), and its
+/// simulate and post stage folders.
+pub fn point_dirs(study: &Path, setting: &Setting) -> (PathBuf, PathBuf, PathBuf) {
+    let name = if setting.parameter == SPACING {
+        format!("d0_{}", setting.value)
+    } else {
+        format!("{}_{}", setting.parameter, setting.value)
+    };
+    let point = study.join(name);
+    (point.clone(), point.join("simulate"), point.join("post"))
+}
+
+/// The table and plot of a sweep over `parameter`.
+pub fn sweep_files(parameter: &str) -> (String, String) {
+    (
+        format!("sweep_{parameter}.csv"),
+        format!("sweep_{parameter}.png"),
+    )
+}
+
+/// A point as measured: what it sets, its run (from the simulate stage's record) and
+/// quantities; a run that blew up has no quantities, and its message.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rung {
+    pub setting: Setting,
     pub d0: f64,
     pub particles: u64,
     pub steps: u64,
     pub wall_s: f64,
     pub measures: Vec<Measure>,
+    pub blow_up: Option<String>,
 }
 
 /// What a complete simulate stage recorded of its run.
@@ -79,7 +120,9 @@ pub fn recorded_run(sim_dir: &Path) -> Result<RunRecord, IoError> {
     })
 }
 
-const STUDY_COLUMNS: [&str; 9] = [
+const STUDY_COLUMNS: [&str; 12] = [
+    "parameter",
+    "setting",
     "d0",
     "particles",
     "steps",
@@ -89,6 +132,7 @@ const STUDY_COLUMNS: [&str; 9] = [
     "value",
     "error",
     "reference",
+    "status",
 ];
 
 /// Empty for a missing number.
@@ -96,35 +140,61 @@ fn cell(x: Option<f64>) -> String {
     x.map(number).unwrap_or_default()
 }
 
+/// study.csv (and a sweep's table): a row per point and quantity; a point that blew up has one
+/// row, without quantity, and its message as the status.
 pub fn study_csv(rungs: &[Rung]) -> String {
     let rows: Vec<Vec<String>> = rungs
         .iter()
         .flat_map(|r| {
-            r.measures.iter().map(move |m| {
-                vec![
-                    number(r.d0),
-                    r.particles.to_string(),
-                    r.steps.to_string(),
-                    number(r.wall_s),
-                    m.quantity.clone(),
-                    m.unit.to_string(),
-                    number(m.value),
-                    cell(m.error),
-                    m.reference.clone(),
-                ]
-            })
+            let run = [
+                r.setting.parameter.clone(),
+                r.setting.value.clone(),
+                number(r.d0),
+                r.particles.to_string(),
+                r.steps.to_string(),
+                number(r.wall_s),
+            ];
+            let row = |cells: [String; 5], status: String| {
+                let mut row = run.to_vec();
+                row.extend(cells);
+                row.push(status);
+                row
+            };
+            match &r.blow_up {
+                // A cell of text CSV holds no comma.
+                Some(message) => vec![row(Default::default(), message.replace(',', ";"))],
+                None => r
+                    .measures
+                    .iter()
+                    .map(|m| {
+                        let cells = [
+                            m.quantity.clone(),
+                            m.unit.to_string(),
+                            number(m.value),
+                            cell(m.error),
+                            m.reference.clone(),
+                        ];
+                        row(cells, "complete".into())
+                    })
+                    .collect(),
+            }
         })
         .collect();
     text_csv(&STUDY_COLUMNS, &rows)
 }
 
-/// The quantities measured on every rung, in the order of the first.
+/// The quantities measured on every rung, in the order of the first that ran to the end.
 pub(crate) fn quantities(rungs: &[Rung]) -> Vec<(String, &'static str)> {
-    rungs[0]
-        .measures
+    rungs
         .iter()
-        .map(|m| (m.quantity.clone(), m.unit))
-        .collect()
+        .find(|r| r.blow_up.is_none())
+        .map(|r| {
+            r.measures
+                .iter()
+                .map(|m| (m.quantity.clone(), m.unit))
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 /// The (d₀, measure) of `quantity` on each rung, coarse to fine.
@@ -218,6 +288,22 @@ pub fn write(dir: &Path, rungs: &[Rung], requests: Requests) -> Result<Vec<Strin
     Ok(lines)
 }
 
+/// Write a sweep's table and plot into `dir`, atomically; returns their names.
+pub fn write_sweep(
+    dir: &Path,
+    parameter: &str,
+    rungs: &[Rung],
+) -> Result<(String, String), IoError> {
+    let (csv, png) = sweep_files(parameter);
+    write_atomic(&dir.join(&csv), study_csv(rungs).as_bytes())?;
+    let image = sweep_plot(rungs, parameter).map_err(|message| IoError::Encode {
+        path: dir.join(&png),
+        message,
+    })?;
+    write_atomic(&dir.join(&png), &image)?;
+    Ok((csv, png))
+}
+
 #[cfg(test)]
 pub(crate) mod fixtures {
     use super::*;
@@ -229,6 +315,7 @@ pub(crate) mod fixtures {
         [0.04, 0.02, 0.01]
             .iter()
             .map(|&d0| Rung {
+                setting: Setting::spacing(d0),
                 d0,
                 particles: (1.0 / (d0 * d0)) as u64,
                 steps: 10,
@@ -240,6 +327,7 @@ pub(crate) mod fixtures {
                     error: Some(3.0 * d0.powf(1.5)),
                     reference: "exact".into(),
                 }],
+                blow_up: None,
             })
             .collect()
     }

@@ -1,7 +1,9 @@
-//! The study's `study.png`: value (over the finest rung's) and error against log₁₀ wall time and
-//! log₁₀ particle count, a line per quantity (report::render_panels).
+//! The study's plots, a line per quantity (report::render_panels): `study.png`, value (over the
+//! finest rung's) and error against log₁₀ wall time and log₁₀ particle count; a sweep's
+//! `sweep_<P>.png`, value (over the last point's) and error against P and log₁₀ wall time.
 
-use super::study::{quantities, series, Rung};
+use super::study::{quantities, Rung};
+use super::study_quantities::Measure;
 use super::study_recommendation::ladder;
 use crate::report::{render_panels, Chart, Series};
 
@@ -22,19 +24,22 @@ const ERROR_AXIS: &str = "error [%]";
 type Line = (usize, String, Vec<f64>, Vec<f64>);
 
 /// The lines of `ys` (one per quantity) against `xs`, without the points that have no value
-/// (a rung without an error); a quantity with no point has no line.
+/// (a rung without an error), in ascending x (a sweep's wall times need not follow its
+/// values); a quantity with no point has no line.
 fn lines(quantities: &[(String, &str)], xs: &[f64], ys: &[Vec<f64>]) -> Vec<Line> {
     quantities
         .iter()
         .zip(ys)
         .enumerate()
         .filter_map(|(k, ((q, _), y))| {
-            let (px, py): (Vec<f64>, Vec<f64>) = xs
+            let mut points: Vec<(f64, f64)> = xs
                 .iter()
                 .zip(y)
                 .filter(|(_, v)| v.is_finite())
                 .map(|(&a, &b)| (a, b))
-                .unzip();
+                .collect();
+            points.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let (px, py): (Vec<f64>, Vec<f64>) = points.into_iter().unzip();
             (!px.is_empty()).then(|| (k, q.clone(), px, py))
         })
         .collect()
@@ -63,63 +68,141 @@ fn panel<'a>(lines: &'a [Line], x_label: &str, y_label: &str) -> Chart<'a> {
     }
 }
 
-/// The size of one panel; study.png is two panels across and two down.
+/// The size of one panel; a study's plot is two panels across and two down.
 const PANEL: (u32, u32) = (640, 400);
 
-/// study.png: four panels, value (over the finest rung's) and error (%, the recommendation's
-/// basis) against log₁₀ wall time and log₁₀ particles, a line per quantity.
+/// Per quantity, `f` of each rung's measure of it (NaN where the rung has none).
+fn per_rung(
+    rungs: &[Rung],
+    quantities: &[(String, &str)],
+    f: impl Fn(&Rung, &Measure) -> Option<f64>,
+) -> Vec<Vec<f64>> {
+    quantities
+        .iter()
+        .map(|(q, _)| {
+            rungs
+                .iter()
+                .map(|r| {
+                    r.measures
+                        .iter()
+                        .find(|m| &m.quantity == q)
+                        .and_then(|m| f(r, m))
+                        .unwrap_or(f64::NAN)
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Each quantity's values over its value on the last rung that has one.
+fn relative_values(rungs: &[Rung], quantities: &[(String, &str)]) -> Vec<Vec<f64>> {
+    per_rung(rungs, quantities, |_, m| Some(m.value))
+        .into_iter()
+        .map(|v| {
+            let last = v.iter().rev().find(|x| x.is_finite()).copied();
+            v.iter().map(|x| x / last.unwrap_or(f64::NAN)).collect()
+        })
+        .collect()
+}
+
+/// Four panels: value and error (%) against the first abscissa (top), then the second.
+fn panels(
+    quantities: &[(String, &str)],
+    values: (&[Vec<f64>], &str),
+    errors: &[Vec<f64>],
+    abscissas: [(&str, Vec<f64>); 2],
+) -> Result<Vec<u8>, String> {
+    let mut all = Vec::new();
+    for (label, xs) in &abscissas {
+        all.push((lines(quantities, xs, values.0), *label, values.1));
+        all.push((lines(quantities, xs, errors), *label, ERROR_AXIS));
+    }
+    let charts: Vec<Chart> = all.iter().map(|(l, x, y)| panel(l, x, y)).collect();
+    Ok(render_panels(&charts, 2)?.0.png)
+}
+
+fn log_wall(rungs: &[Rung]) -> Vec<f64> {
+    rungs.iter().map(|r| r.wall_s.log10()).collect()
+}
+
+const LOG_WALL: &str = "log10 wall time [s]";
+
+/// study.png: value (over the finest rung's) and error (%, the recommendation's basis) against
+/// log₁₀ wall time and log₁₀ particles, a line per quantity.
 pub fn plot(rungs: &[Rung]) -> Result<Vec<u8>, String> {
     let quantities = quantities(rungs);
-    let log =
-        |f: &dyn Fn(&Rung) -> f64| -> Vec<f64> { rungs.iter().map(|r| f(r).log10()).collect() };
-    let wall = log(&|r| r.wall_s);
-    let particles = log(&|r| r.particles as f64);
-    let mut values = Vec::new();
-    let mut errors = Vec::new();
-    for (q, _) in &quantities {
-        let s = series(rungs, q);
-        let finest = s[s.len() - 1].1.value;
-        values.push(
-            s.iter()
-                .map(|(_, m)| m.value / finest)
-                .collect::<Vec<f64>>(),
-        );
-        let (l, _) = ladder(rungs, q);
-        errors.push(
-            s.iter()
-                .map(|(d, _)| {
+    let values = relative_values(rungs, &quantities);
+    let errors: Vec<Vec<f64>> = quantities
+        .iter()
+        .map(|(q, _)| {
+            let (l, _) = ladder(rungs, q);
+            rungs
+                .iter()
+                .map(|r| {
                     l.errors
                         .iter()
-                        .find(|e| e.0 == *d)
+                        .find(|e| e.0 == r.d0)
                         .map_or(f64::NAN, |e| 100.0 * e.1)
                 })
-                .collect::<Vec<f64>>(),
-        );
+                .collect()
+        })
+        .collect();
+    let particles = rungs.iter().map(|r| (r.particles as f64).log10()).collect();
+    panels(
+        &quantities,
+        (&values, VALUE_AXIS),
+        &errors,
+        [(LOG_WALL, log_wall(rungs)), ("log10 particles", particles)],
+    )
+}
+
+/// A sweep's plot: value (over the last point's) and error against the swept value (its
+/// number, or the point's position 1, 2, … when a value is not a number) and log₁₀ wall time.
+/// Points that blew up have no quantities: the abscissa's label names them.
+pub fn sweep_plot(rungs: &[Rung], parameter: &str) -> Result<Vec<u8>, String> {
+    let quantities = quantities(rungs);
+    let values = relative_values(rungs, &quantities);
+    let errors = per_rung(rungs, &quantities, |_, m| m.error.map(|e| 100.0 * e));
+    let numbers: Option<Vec<f64>> = rungs
+        .iter()
+        .map(|r| r.setting.value.parse::<f64>().ok())
+        .collect();
+    let (mut label, xs) = match numbers {
+        Some(x) => (parameter.to_string(), x),
+        None => {
+            let names: Vec<&str> = rungs.iter().map(|r| r.setting.value.as_str()).collect();
+            (
+                format!("{parameter} (point 1, 2, … = {})", names.join(", ")),
+                (1..=rungs.len()).map(|k| k as f64).collect(),
+            )
+        }
+    };
+    let blown: Vec<&str> = rungs
+        .iter()
+        .filter(|r| r.blow_up.is_some())
+        .map(|r| r.setting.value.as_str())
+        .collect();
+    if !blown.is_empty() {
+        label.push_str(&format!(" (blew up at {})", blown.join(", ")));
     }
-    let (wall_s, particle_count) = ("log10 wall time [s]", "log10 particles");
-    let panels = [
-        (lines(&quantities, &wall, &values), wall_s, VALUE_AXIS),
-        (lines(&quantities, &wall, &errors), wall_s, ERROR_AXIS),
-        (
-            lines(&quantities, &particles, &values),
-            particle_count,
-            VALUE_AXIS,
-        ),
-        (
-            lines(&quantities, &particles, &errors),
-            particle_count,
-            ERROR_AXIS,
-        ),
-    ];
-    let charts: Vec<Chart> = panels.iter().map(|(l, x, y)| panel(l, x, y)).collect();
-    Ok(render_panels(&charts, 2)?.0.png)
+    let last = rungs
+        .iter()
+        .rev()
+        .find(|r| r.blow_up.is_none())
+        .map_or("-", |r| r.setting.value.as_str());
+    let value_axis = format!("value / value at {last}");
+    panels(
+        &quantities,
+        (&values, &value_axis),
+        &errors,
+        [(&label, xs), (LOG_WALL, log_wall(rungs))],
+    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::stages::study::fixtures::rungs;
-    use crate::stages::study_quantities::Measure;
 
     /// A quantity without an error (girder forces that oscillate) is drawn in the value panels
     /// (left) only: a run of the bore study drew its missing errors as a line along the bottom
