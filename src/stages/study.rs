@@ -373,4 +373,24 @@ mod tests {
             assert!(o[col].is_empty(), "{col}: {:?}", o[col]);
         }
     }
+
+    /// A point that blew up is one row: its run and its message as the status (without the
+    /// commas a cell of text CSV cannot hold), no quantity.
+    #[test]
+    fn a_blown_up_point_is_one_row_with_its_message() {
+        let mut r = rungs(|d| d);
+        r[1].measures.clear();
+        r[1].blow_up = Some("blow-up at step 7 (t = 0.1 s): density error, too large".into());
+        let t = table(&study_csv(&r));
+        assert_eq!(t.len(), 3);
+        assert_eq!(t[0]["status"], "complete");
+        assert_eq!(t[1]["parameter"], "resolution.d0");
+        assert_eq!(t[1]["setting"], "0.02");
+        assert_eq!(
+            t[1]["status"],
+            "blow-up at step 7 (t = 0.1 s): density error; too large"
+        );
+        assert!(t[1]["quantity"].is_empty() && t[1]["value"].is_empty());
+        assert_eq!(quantities(&r), vec![("q".to_string(), "N/m")]);
+    }
 }

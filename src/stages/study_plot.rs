@@ -241,4 +241,27 @@ mod tests {
         // The legend's sample line of the right panels is absent too: only the left has it.
         assert!(without.0 > 100 && without.1 == 0, "{without:?}");
     }
+
+    /// A sweep whose values are not numbers (a kernel) is drawn against the points' positions,
+    /// and one whose every point blew up still gives its (empty) panels: neither may fail.
+    #[test]
+    fn sweeps_of_names_and_of_blow_ups_are_drawn() {
+        let mut r = rungs(|d| 10.0 + d);
+        for (rung, name) in r.iter_mut().zip(["wendland_c2", "cubic_spline", "other"]) {
+            rung.setting = crate::stages::study::Setting {
+                parameter: "resolution.kernel".into(),
+                value: name.into(),
+            };
+        }
+        r[2].measures.clear();
+        r[2].blow_up = Some("blow-up at step 3".into());
+        let (w, h, _) =
+            crate::report::plot::decode(&sweep_plot(&r, "resolution.kernel").unwrap()).unwrap();
+        assert_eq!((w, h), (2 * PANEL.0, 2 * PANEL.1));
+        for rung in &mut r {
+            rung.measures.clear();
+            rung.blow_up = Some("blow-up".into());
+        }
+        assert!(sweep_plot(&r, "resolution.kernel").is_ok());
+    }
 }
