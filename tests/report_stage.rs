@@ -1,7 +1,7 @@
 //! `washout report` after `washout post` on the synthetic simulate stage: the PNGs exist,
 //! decode and show the data; report.md names them; report.html is self-contained and every
-//! image in it loads in headless Chromium (skipped, with a message, only where no Chromium is
-//! installed; .ci/run installs Debian's).
+//! image in it loads in headless Chromium (a missing Chromium fails the test with how to
+//! install it: a skipped check is no check; .ci/run installs Debian's).
 
 mod common;
 
@@ -159,15 +159,12 @@ document.body.setAttribute('data-images', i.filter(x => x.complete && x.naturalW
 
 #[test]
 fn every_image_loads_in_headless_chromium() {
-    let Some(browser) = chromium() else {
-        // CI installs it (.ci/run), so there a missing browser is a failure, not a skip.
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI is set but no chromium is installed: .ci/run installs it with apt-get"
-        );
-        eprintln!("SKIPPED every_image_loads_in_headless_chromium: no chromium installed (apt-get install -y chromium)");
-        return;
-    };
+    let browser = chromium().unwrap_or_else(|| {
+        panic!(
+            "no chromium to render report.html: install it (`apt-get install -y chromium`, as \
+             .ci/run does)"
+        )
+    });
     let dir = report("report-chromium");
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     let loaded = loaded_images(browser, &html, "report-chromium-page");
