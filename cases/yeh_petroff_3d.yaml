@@ -1,0 +1,56 @@
+# Yeh & Petroff's dam-break bore on a tall square column (issue 5's measured bore force), 3D.
+# Set-up as published (Raad & Bidoae 2005, Figs. 17-18; PySPH db_3d_yeh.py), reference data in
+# cases/yeh_petroff_3d/reference/ with their source headers:
+# - tank 1.6 m long x 0.61 m wide (y from -0.305 to 0.305), open top, its walls 0.45 m high
+#   here (the bore runs up the column, not the walls; lower walls save wall particles);
+# - water column 0.4 m long x 0.61 m wide x 0.3 m high behind the gate (x < 0.4), released at
+#   t = 0 (no gate is modelled: it lifts fast in the experiment);
+# - a thin layer of water, 0.01 m, on the bed downstream of the gate (x = 0.4-1.6 m) as in the
+#   PySPH set-up: the region is 0.02 m deep, one lattice layer at z = 0.01 m at d0 = 0.02
+#   (two at 0.01, i.e. 0.02 m of water then), carved around the column;
+# - the square column 0.12 x 0.12 m, centre at x = 0.96 m on the centre line, through the
+#   whole height (to 0.55 m here);
+# - the velocity probe at (0.814, 0, 0.026) m, 0.086 m upstream of the column's face.
+# Time: the data's t = 0 is not the gate opening but the bore's arrival at the velocity probe;
+# the comparison (tests/bore.rs, VALIDATION.md) shifts the run's time by that arrival, the
+# first probe time with water over the probe (gauge `probe_level` above the probe's 0.026 m).
+# Forces: forces.csv, wall `column` (Fx is the streamwise force the data gives).
+# Coarse by default (d0 = 0.02 m: 6 particles across the column) so that it runs in minutes
+# here; the issue's validation resolution is about 1 cm (--set resolution.d0=0.01, hours).
+version: 1
+case: yeh_petroff_3d
+dimension: 3
+fluid:
+  density: 1000.0
+  viscosity: 1.0e-6
+  gravity: 9.81
+  regions:
+    - { min: [0.0, -0.305, 0.0], max: [0.4, 0.305, 0.3] }
+    - { min: [0.4, -0.305, 0.0], max: [1.6, 0.305, 0.02], carve: true }
+walls:
+  - name: tank
+    tank: { min: [0.0, -0.305, 0.0], max: [1.6, 0.305, 0.45], open_top: true }
+  - name: column
+    box: { min: [0.90, -0.06, -0.1], max: [1.02, 0.06, 0.55] }
+domain:
+  min: [-0.1, -0.4, -0.1]
+  max: [1.7, 0.4, 0.9]
+resolution:
+  d0: 0.02
+  h_over_d0: 1.3
+simulate:
+  end_time: 1.0
+  boundary: virtual_marker
+  beta: 0.8
+  alpha: 0.1
+  turbulence: sps
+  shifting: { coefficient: 2.0, max_fraction: 0.1 }
+post:
+  cutoff_hz: 15
+  order: 4
+  body: column
+output:
+  frame_interval: 0.05
+  gauges:
+    - { name: probe, kind: velocity, at: [0.814, 0.0, 0.026] }
+    - { name: probe_level, kind: level, at: [0.814, 0.0, 0.0] }
