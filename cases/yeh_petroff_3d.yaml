@@ -1,15 +1,17 @@
 # Yeh & Petroff's dam-break bore on a tall square column (issue 5's measured bore force), 3D.
 # Set-up as published (Raad & Bidoae 2005, Figs. 17-18; PySPH db_3d_yeh.py), reference data in
 # cases/yeh_petroff_3d/reference/ with their source headers:
-# - tank 1.6 m long x 0.61 m wide (y from -0.305 to 0.305), open top, its walls 0.45 m high
-#   here (the bore runs up the column, not the walls; lower walls save wall particles);
-# - water column 0.4 m long x 0.61 m wide x 0.3 m high behind the gate (x < 0.4), released at
+# - tank 1.6 m long x 0.61 m wide, here 0.60 m (y from -0.30 to 0.30) so that the side walls
+#   lie on the particle lattice at d0 = 0.02 and 0.01 (at 0.61 m, 30.5 d0, a row of water sat on
+#   one side wall and leaked through it; `check` warns about such faces); open top, its walls
+#   0.45 m high here (the bore runs up the column, not the walls; lower walls save particles);
+# - water column 0.4 m long x the tank's width x 0.3 m high behind the gate (x < 0.4), released at
 #   t = 0 (no gate is modelled: it lifts fast in the experiment);
 # - a thin layer of water, 0.01 m, on the bed downstream of the gate (x = 0.4-1.6 m) as in the
 #   PySPH set-up: the region is 0.02 m deep, one lattice layer at z = 0.01 m at d0 = 0.02
 #   (two at 0.01, i.e. 0.02 m of water then), carved around the column;
 # - the square column 0.12 x 0.12 m, centre at x = 0.96 m on the centre line, through the
-#   whole height (to 0.55 m here);
+#   whole height (to 0.56 m here);
 # - the velocity probe at (0.814, 0, 0.026) m, 0.086 m upstream of the column's face.
 # Time: the data's t = 0 is not the gate opening but the bore's arrival at the velocity probe;
 # the comparison (tests/bore.rs, VALIDATION.md) shifts the run's time by that arrival, the
@@ -25,13 +27,13 @@ fluid:
   viscosity: 1.0e-6
   gravity: 9.81
   regions:
-    - { min: [0.0, -0.305, 0.0], max: [0.4, 0.305, 0.3] }
-    - { min: [0.4, -0.305, 0.0], max: [1.6, 0.305, 0.02], carve: true }
+    - { min: [0.0, -0.30, 0.0], max: [0.4, 0.30, 0.3] }
+    - { min: [0.4, -0.30, 0.0], max: [1.6, 0.30, 0.02], carve: true }
 walls:
   - name: tank
-    tank: { min: [0.0, -0.305, 0.0], max: [1.6, 0.305, 0.45], open_top: true }
+    tank: { min: [0.0, -0.30, 0.0], max: [1.6, 0.30, 0.45], open_top: true }
   - name: column
-    box: { min: [0.90, -0.06, -0.1], max: [1.02, 0.06, 0.55] }
+    box: { min: [0.90, -0.06, -0.1], max: [1.02, 0.06, 0.56] }
 domain:
   min: [-0.1, -0.4, -0.1]
   max: [1.7, 0.4, 0.9]

@@ -47,7 +47,10 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     for line in advice {
         out.push_str(&format!("\n  {line}"));
     }
-    for w in warnings {
+    for w in warnings
+        .into_iter()
+        .chain(crate::voxelize::alignment::warnings(case))
+    {
         out.push_str(&format!("\n  warning: {w}"));
     }
     let column = (hi - lo + par.d0) / par.d0;

@@ -7,6 +7,7 @@
 //! depend on the thread count.
 
 pub mod advice;
+pub mod alignment;
 mod lattice;
 pub use lattice::Lattice;
 
