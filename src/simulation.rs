@@ -146,7 +146,7 @@ impl<const D: usize> Simulation<D> {
                     };
                 }
                 let centre = &self.centres[b];
-                let pair = isph::wall_forces(
+                let (pair, _) = isph::wall_forces(
                     &self.par,
                     &nb,
                     &p,

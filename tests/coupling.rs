@@ -65,3 +65,43 @@ fn pivoted_buoyant_box_stays_level() {
     assert!(worst < 1e-6, "turned {worst:.2e} rad");
     assert!((-s.supports[0].force[1] / net - 1.0).abs() < 0.01);
 }
+
+/// The same box started spinning at ω₀ = 0.05 rad/s (d₀ = 0.02, 2 s). Submerged and pinned
+/// at its centre, nothing restores or drives it: it loses spin at once to the water's added
+/// inertia (the impulsive start; a 2:1 rectangle in unbounded water keeps about half, here
+/// 0.029 rad/s after the first step; largest |ω| after 0.1 s 0.018), then can only keep turning or slow down under the
+/// viscous drag. So after 0.1 s |ω| must stay at or below its value after the first step,
+/// and the first step must have taken spin off. Before the surface-integral load and the
+/// first-layer velocity condition (ARCHITECTURE.md, "Moving bodies") it swung back and forth
+/// with a growing amplitude (2.3 rad/s, blow-up at 2.8 s at this spacing; at 0.43 s at d₀ = 0.01).
+#[test]
+fn spun_pivoted_box_does_not_gain_spin() {
+    let case = common::case(
+        "pivoted_box_2d.yaml",
+        &[
+            "resolution.d0=0.02",
+            "simulate.end_time=2.0",
+            "walls[1].body.angular_velocity=[0,0.05,0]",
+        ],
+    );
+    let mut sim = Simulation::<2>::new(&case).unwrap();
+    sim.step().unwrap_or_else(|e| panic!("{e}"));
+    let first = sim.state.bodies[0].body.angular_velocity().y;
+    let mut worst: f64 = 0.0;
+    while sim.state.time < 2.0 {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+        if sim.state.time >= 0.1 {
+            worst = worst.max(sim.state.bodies[0].body.angular_velocity().y.abs());
+        }
+    }
+    let s = &sim.state.bodies[0];
+    eprintln!(
+        "ω after the first step {first:.4} rad/s, largest |ω| after 0.1 s {worst:.4}, at {:.3} s \
+         ω {:.4}, angle {:.4} rad",
+        sim.state.time,
+        s.body.angular_velocity().y,
+        s.body.angle()
+    );
+    assert!(first > 0.0 && first < 0.8 * 0.05, "first step ω {first}");
+    assert!(worst <= first.abs(), "|ω| grew to {worst} from {first}");
+}

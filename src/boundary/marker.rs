@@ -11,6 +11,15 @@
 //!   min(0, (uⁿ_v − u_wall)·n̂ + ε)/Δt: the normal velocity of water still moving into the wall
 //!   (beyond a small dead band ε), which is zero when eq. 13 holds and keeps it enforced after
 //!   an impact; water moving away from the wall is not sucked back (the wall is not a bond).
+//!   On the first layer of a moving wall (d < d₀) the term is two-sided and without the dead
+//!   band, (uⁿ_v − u_wall)·n̂/Δt: with a_w it makes the jump ρ₀ (u*_v − v_wall^{n+1})·n̂/Δt,
+//!   the Neumann condition of the projection, so the water follows the wall's normal velocity
+//!   itself, not only its change (a box started spinning lost no spin to the water at its
+//!   first step, and the water it swept was only squeezed). Deeper layers keep the one-sided
+//!   term: their markers lie 3d₀/2 and 5d₀/2 into the water, where the flow's normal velocity
+//!   is not the wall's, and the jump multiplies that difference by 2d (on all layers the spun
+//!   pivoted box's |ω| grew from 0.018 to 0.14 rad/s in 2 s; on the first only, with the
+//!   surface-integral load, 0.009–0.018; ARCHITECTURE.md, "Moving bodies").
 //!
 //! p_v is interpolated over fluid *and* wet wall neighbours, the wall pressures being unknowns
 //! of the same solve: a Shepard sum over fluid alone is biased towards the interior and lowers
@@ -51,7 +60,14 @@ pub fn marker_accel<const D: usize>(
             let n = walls.normal[w];
             let us = shepard_fluid(par, nb, &xv, w, u_star).0.unwrap_or(uw);
             let un = shepard_fluid(par, nb, &xv, w, u_n).0.unwrap_or(uw);
-            let approach = ((un - uw).dot(&n) + APPROACH_DEADBAND * par.kernel.h / dt).min(0.0);
+            // A wall is moving when it has a velocity or an acceleration (as in contact.rs).
+            let relative = (un - uw).dot(&n);
+            let moving = uw != Vector::<D>::zeros() || walls.wall_acc[w] != Vector::<D>::zeros();
+            let approach = if moving && walls.dist[w] < par.d0 {
+                relative
+            } else {
+                (relative + APPROACH_DEADBAND * par.kernel.h / dt).min(0.0)
+            };
             (us - un) / dt + n * (approach / dt)
         })
         .collect()

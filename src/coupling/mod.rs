@@ -1,9 +1,10 @@
 //! Fluid–rigid coupling, force-based (issue 6; DESIGN §2, beyond the paper's passively moving
 //! solid of §5.1): each wall with a `body` is a Newton–Euler rigid body ([`crate::rigid`])
-//! advanced once per fluid step by the fluid's force on its wall particles (the symmetric
-//! pair forces of `isph::wall_forces`, with uⁿ and p^{n+1}), its weight and its supports'
-//! reactions. Its wall particles, their normals and their virtual markers keep their
-//! body-frame offsets from set-up (voxelised once, paper §3.1) and are placed at the new pose
+//! advanced once per fluid step by the fluid's force on it (the pressure integrated over its
+//! face, face.rs, and the viscous pair forces of `isph::wall_forces`, with uⁿ and p^{n+1}),
+//! its weight and its supports' reactions. Its wall particles, their normals and their
+//! virtual markers keep their body-frame offsets from set-up (voxelised once, paper §3.1)
+//! and are placed at the new pose
 //! after each step, with the velocity of the body at the particle (the marker mirror of eq. 12
 //! is taken relative to it) and the acceleration of the step just done (the Neumann condition
 //! of a moving wall, ∂p/∂n̂ = ρ₀ (f − a_w)·n̂, in the next step's PPE).
@@ -13,6 +14,7 @@
 //! bodies") gives its limit for light bodies, where the added mass exceeds the body's.
 
 mod build;
+mod face;
 mod mass;
 mod relax;
 mod surface;
@@ -40,6 +42,8 @@ pub(crate) struct Link<const D: usize> {
     pub(crate) marker: Vec<Vector<D>>,
     /// The solid's surface in the body frame (for `<body>.pvd`).
     pub(crate) surface: RawMesh,
+    /// Where the pressure load is integrated (face.rs).
+    pub(crate) faces: Vec<face::FaceSample<D>>,
 }
 
 /// The moving bodies of a case; the rigid states themselves live in `State::bodies` (they are
@@ -57,6 +61,7 @@ impl<const D: usize> Coupling<D> {
     /// The case's bodies at their initial pose, and the coupling that moves their walls.
     pub fn new(case: &Case, walls: &mut WallSet<D>) -> (Self, Vec<RigidSystem<D>>) {
         let mut links = Vec::new();
+        let radius = crate::isph::Params::<D>::from_case(case).radius;
         let mut systems = Vec::new();
         for (solid, body) in case.bodies.iter().enumerate() {
             let Some(body) = body else { continue };
@@ -67,6 +72,14 @@ impl<const D: usize> Coupling<D> {
                 .collect();
             links.push(Link {
                 solid: solid as u16,
+                faces: face::face_samples(
+                    &case.walls[solid],
+                    walls,
+                    &particles,
+                    &x0,
+                    case.resolution.d0,
+                    radius,
+                ),
                 surface: body_surface(&case.walls[solid], &x0, case.resolution.d0),
                 pos: particles.iter().map(|&k| walls.pos[k] - x0).collect(),
                 normal: particles.iter().map(|&k| walls.normal[k]).collect(),
@@ -98,6 +111,23 @@ impl<const D: usize> Coupling<D> {
             .iter()
             .zip(systems)
             .map(|(l, s)| (l.solid, s.body.position))
+            .collect()
+    }
+
+    /// Each body's pressure load at its current pose, the surface integral of its face
+    /// pressure (face.rs) from the wall pressures `p_wall`: (force, moment about the centre of
+    /// mass).
+    pub fn pressure_loads(
+        &self,
+        par: &crate::isph::Params<D>,
+        systems: &[RigidSystem<D>],
+        walls: &WallSet<D>,
+        p_wall: &[f64],
+    ) -> Vec<(Vector<D>, [f64; 3])> {
+        self.links
+            .iter()
+            .zip(systems)
+            .map(|(l, s)| face::surface_load(par, l, s, walls, p_wall))
             .collect()
     }
 

@@ -96,6 +96,16 @@ impl<const D: usize> Coupler<D> for Relaxation<'_, D> {
         self.coupling.load_points(bodies)
     }
 
+    fn pressure_loads(
+        &self,
+        par: &crate::isph::Params<D>,
+        bodies: &[RigidSystem<D>],
+        walls: &WallSet<D>,
+        p_wall: &[f64],
+    ) -> Vec<(Vector<D>, [f64; 3])> {
+        self.coupling.pressure_loads(par, bodies, walls, p_wall)
+    }
+
     fn relax(
         &mut self,
         bodies: &[RigidSystem<D>],

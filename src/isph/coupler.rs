@@ -12,6 +12,16 @@ pub trait Coupler<const D: usize> {
     /// (solid, point moments are taken about) of every body, in the order of `bodies`.
     fn load_points(&self, bodies: &[RigidSystem<D>]) -> Vec<(u16, Vector<D>)>;
 
+    /// Each body's pressure load (force, moment about its centre of mass) from the wall
+    /// pressures `p_wall` of the current iterate: the surface integral at its face.
+    fn pressure_loads(
+        &self,
+        par: &super::Params<D>,
+        bodies: &[RigidSystem<D>],
+        walls: &WallSet<D>,
+        p_wall: &[f64],
+    ) -> Vec<(Vector<D>, [f64; 3])>;
+
     /// Takes the loads of the current wall accelerations and sets new ones; true when they
     /// agree with the loads (the last loads are then the step's).
     fn relax(

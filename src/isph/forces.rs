@@ -70,8 +70,9 @@ pub fn lattice_face_flux<const D: usize>(par: &Params<D>) -> f64 {
     sum / par.d0.powi(D as i32 - 1)
 }
 
-/// Forces on the wall particles of solid `body`, moments about `centre`; `p` holds fluid then
-/// wall pressures.
+/// Forces on the wall particles of solid `body`, moments about `centre`, and the pressure
+/// pairs' part of the moment (a moving body replaces the pressure part by the surface integral
+/// at its face, coupling::face); `p` holds fluid then wall pressures.
 #[allow(clippy::too_many_arguments)]
 pub fn wall_forces<const D: usize>(
     par: &Params<D>,
@@ -82,7 +83,7 @@ pub fn wall_forces<const D: usize>(
     nu_t: &[f64],
     body: u16,
     centre: &Vector<D>,
-) -> WallForce<D> {
+) -> (WallForce<D>, [f64; 3]) {
     let nf = nb.n_fluid;
     let of_body = |j: usize| nb.is_wall(j) && walls.solid[j - nf] == body;
     let per_particle = |i: usize| {
@@ -127,11 +128,15 @@ pub fn wall_forces<const D: usize>(
     };
     let parts: Vec<[f64; 12]> = (0..nf).into_par_iter().map(per_particle).collect();
     let sum = |k: usize| crate::reduce::sum(nf, |i| parts[i][k]);
-    WallForce {
-        pressure: Vector::<D>::from_fn(|k, _| sum(k) / par.face_flux),
-        viscous: Vector::<D>::from_fn(|k, _| sum(D + k)),
-        moment: [0, 1, 2].map(|k| sum(2 * D + k) / par.face_flux + sum(2 * D + 3 + k)),
-    }
+    let pressure_moment = [0, 1, 2].map(|k| sum(2 * D + k) / par.face_flux);
+    (
+        WallForce {
+            pressure: Vector::<D>::from_fn(|k, _| sum(k) / par.face_flux),
+            viscous: Vector::<D>::from_fn(|k, _| sum(D + k)),
+            moment: [0, 1, 2].map(|k| pressure_moment[k] + sum(2 * D + 3 + k)),
+        },
+        pressure_moment,
+    )
 }
 
 #[cfg(test)]

@@ -137,10 +137,15 @@ pub fn step<const D: usize>(
         let points = c.load_points(&st.bodies);
         loop {
             sub_iterations += 1;
+            // The pressure part of each load is the surface integral at the body's face
+            // (coupling::face: the pair forces' sum over a turned corner is not the integral
+            // of a linear pressure), the viscous part the pair forces'.
+            let faces = c.pressure_loads(par, &st.bodies, &st.walls, &p[nf..]);
             loads = points
                 .iter()
-                .map(|(solid, centre)| {
-                    super::wall_forces(
+                .zip(&faces)
+                .map(|((solid, centre), (f, m))| {
+                    let (pair, pm) = super::wall_forces(
                         par,
                         &nb,
                         &p,
@@ -149,7 +154,12 @@ pub fn step<const D: usize>(
                         &st.nu_t,
                         *solid,
                         centre,
-                    )
+                    );
+                    WallForce {
+                        pressure: *f,
+                        viscous: pair.viscous,
+                        moment: [0, 1, 2].map(|k| pair.moment[k] - pm[k] + m[k]),
+                    }
                 })
                 .collect();
             if c.relax(&st.bodies, &mut st.walls, &loads, dt) {
