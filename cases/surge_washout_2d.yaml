@@ -20,9 +20,11 @@
 # - Outflow: water is deleted at x = 120 m.
 # - Resolution: d0 = 0.2 m (the 1.6 m girder 8 d0 tall, its 0.2 m webs one d0: coarse; the
 #   paper used 0.06 m in 3D).
-# End: t = 4.5 s. The girder is pushed off its bearings at t ≈ 4.0 s and falls; the moving-body
-#   coupling blows up later, after t = 5.0 s, on the water squeezed between the falling
-#   girder's webs (ARCHITECTURE.md, open problems), so the run stops while the girder falls.
+# End: t = 3.5 s. The surge reaches the girder at 2.78 s, slides it from 2.8 s and pushes it
+#   off its upstream bearing's seat at 3.16 s; it falls and turns. Run on, the coupling blows
+#   up at 4.02 s on the water squeezed under the falling girder (ARCHITECTURE.md, open
+#   problems), so the run stops while the girder falls. (Before the face-integral load of
+#   moving bodies, 2026-12-17, the pair-force load let it slide only from 3.35 s.)
 # The main job (pipeline.yaml): `cargo run --release -- run`, or stage by stage
 #   `cargo run --release -- simulate cases/surge_washout_2d.yaml`, then `post` and `report`.
 #   Results in VALIDATION.md.
@@ -63,7 +65,7 @@ inflow:
 outflow:
   x: 120.0
 simulate:
-  end_time: 4.5
+  end_time: 3.5
   beta: 0.8
   alpha: 0.1
   shifting: { coefficient: 2.0, max_fraction: 0.1 }
