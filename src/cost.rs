@@ -5,7 +5,7 @@
 //! iterations, an inflow's particles). Checked against the runs of every case in VALIDATION.md
 //! ("Cost estimate").
 
-use crate::config::model::Case;
+use crate::config::model::{BodySupportKind, Case};
 use crate::simulation::Simulation;
 use crate::Vector;
 use std::collections::HashMap;
@@ -20,6 +20,14 @@ const PER_ITERATION: f64 = 0.19;
 /// water (dam break: 14.5 / 24.8 / 46 at 35 / 71 / 141 across; bore: 11.9 / 20.9 at 39 / 71;
 /// surge: 37 a solve at 114).
 const ITERATIONS_PER_ACROSS: f64 = 0.35;
+/// A free body (held by no anchor or bearing: floating, or resting on a `ground`) needs the
+/// coupling's sub-iterations, more of them once it moves than at the start: its solve
+/// iterations a step grow by [`FREE_BODY_ITERATIONS`] over the timed ones and Δt falls by
+/// [`FREE_BODY_STEPS`]. Both measured on the floating and the sinking box (d₀ = 0.01, first
+/// second: 378 and 298 iterations a step against 138 and 143 timed; 146 and 214 steps against
+/// 103 estimated), the only cases with such bodies, so not an independent check.
+const FREE_BODY_ITERATIONS: f64 = 2.5;
+const FREE_BODY_STEPS: f64 = 1.7;
 /// Steps timed (after one untimed step that warms the caches and the solver).
 const TIMED_STEPS: usize = 2;
 /// Bytes of the process before any particle (binary, thread pool, tables): the still tank's
@@ -29,6 +37,8 @@ const BASE_BYTES: f64 = 8.5e6;
 #[derive(Debug, Clone)]
 pub struct Estimate {
     pub particles: usize,
+    /// The tallest lateral free face of the initial water [m] (see [`free_face_height`]).
+    pub free_face: f64,
     /// Mean neighbours of a fluid particle at the start.
     pub neighbours: f64,
     /// The particles an inflow adds by the end (before the outflow deletes any).
@@ -47,16 +57,13 @@ pub struct Estimate {
     pub memory_mb: f64,
 }
 
-/// Bytes per particle held by the solver: state; two neighbour lists whose pairs hold an index
-/// and the kernel value and gradient (D + 1 numbers); the matrix row and its ILU(0) factor;
-/// the solver's vectors. Checked against the peak resident memory of the cases' runs
-/// (2000–2300 B a particle in 2D, VALIDATION.md).
-fn bytes_per_particle(dim: usize, neighbors: f64) -> f64 {
-    let state = (4 * dim + 4) as f64 * 8.0;
-    let lists = 2.0 * neighbors * (4.0 + (dim + 1) as f64 * 8.0);
-    let matrix = 2.0 * neighbors * 12.0;
-    let solver = 10.0 * 8.0;
-    state + lists + matrix + solver
+/// Bytes a fluid and a wall particle hold at `neighbors` fluid neighbours a fluid particle: the
+/// state, the neighbour lists with their kernel values, the matrix rows and the ILU(0) factor,
+/// the solver's vectors. Fitted to the peak resident memory of the runs (VALIDATION.md, "Cost
+/// estimate"): 3.0 and 1.25 kB at 27 neighbours (2D still tank and dam break), 12.4 and 3.65 kB
+/// at 79 (3D still tank and bore).
+fn bytes_per_particle(neighbors: f64) -> (f64, f64) {
+    (200.0 + 140.0 * neighbors, 100.0 + 45.0 * neighbors)
 }
 
 /// Height of the tallest lateral free face of the initial water: the vertical extent of the
@@ -137,16 +144,28 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
     let inflow_particles = par.inflow.as_ref().map_or(0.0, |b| {
         b.layer.len() as f64 * b.velocity.norm() / par.d0 * end_time
     });
-    let speed = sim.state.fluid.max_speed().max(inflow) + (2.0 * g * free_face_height(sim)).sqrt();
+    let free_face = free_face_height(sim);
+    let speed = sim.state.fluid.max_speed().max(inflow) + (2.0 * g * free_face).sqrt();
     let dt = par
         .time_step
         .fixed
         .unwrap_or_else(|| crate::isph::timestep_limit(par, speed, par.nu, g));
-    let steps = (end_time / dt).ceil();
+    let free_body = case.bodies.iter().flatten().any(|b| {
+        !b.supports.iter().any(|s| {
+            matches!(
+                s.kind,
+                BodySupportKind::Anchor { .. } | BodySupportKind::Bearing { .. }
+            )
+        })
+    });
+    let steps = (end_time / dt).ceil() * if free_body { FREE_BODY_STEPS } else { 1.0 };
     let nb = sim.neighborhood();
     let mean_nb = nb.fluid.total_pairs() as f64 / nf.max(1) as f64;
-    let peak = particles as f64 + inflow_particles;
-    let memory_mb = (BASE_BYTES + bytes_per_particle(D, mean_nb) * peak) / 1e6;
+    let (fluid_bytes, wall_bytes) = bytes_per_particle(mean_nb);
+    let memory_mb = (BASE_BYTES
+        + fluid_bytes * (nf as f64 + inflow_particles)
+        + wall_bytes * sim.state.walls.len() as f64)
+        / 1e6;
     // The run's mean particle count: an inflow's particles grow linearly with time.
     let mean_fluid = nf as f64 + 0.5 * inflow_particles;
     let mean_particles = particles as f64 + 0.5 * inflow_particles;
@@ -154,7 +173,9 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
         Some((s, i)) => (s, i, TIMED_STEPS),
         None => (particles as f64 * BASE * 1e-6, 0.0, 0),
     };
-    let iterations = if speed > 0.0 {
+    let iterations = if free_body {
+        FREE_BODY_ITERATIONS * timed_iterations
+    } else if speed > 0.0 {
         (ITERATIONS_PER_ACROSS * mean_fluid.powf(1.0 / D as f64)).max(timed_iterations)
     } else {
         timed_iterations
@@ -163,6 +184,7 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
         / (particles as f64 * (BASE + PER_ITERATION * timed_iterations));
     Estimate {
         particles,
+        free_face,
         neighbours: mean_nb,
         inflow_particles,
         speed,
