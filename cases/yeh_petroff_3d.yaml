@@ -7,16 +7,21 @@
 #   0.45 m high here (the bore runs up the column, not the walls; lower walls save particles);
 # - water column 0.4 m long x the tank's width x 0.3 m high behind the gate (x < 0.4), released at
 #   t = 0 (no gate is modelled: it lifts fast in the experiment);
-# - a thin layer of water, 0.01 m, on the bed downstream of the gate (x = 0.4-1.6 m) as in the
-#   PySPH set-up: the region is 0.02 m deep, one lattice layer at z = 0.01 m at d0 = 0.02
-#   (two at 0.01, i.e. 0.02 m of water then), carved around the column;
+# - the bed downstream of the gate is dry here. The PySPH set-up puts a 0.01 m layer of water
+#   on it; at d0 = 0.02 that is a single lattice layer, which the bore pushed through the floor
+#   (a blow-up at 0.47 s); with a dry bed the run holds to 0.59 s (VALIDATION.md).
 # - the square column 0.12 x 0.12 m, centre at x = 0.96 m on the centre line, through the
 #   whole height (to 0.56 m here);
 # - the velocity probe at (0.814, 0, 0.026) m, 0.086 m upstream of the column's face.
-# Time: the data's t = 0 is not the gate opening but the bore's arrival at the velocity probe;
-# the comparison (tests/bore.rs, VALIDATION.md) shifts the run's time by that arrival, the
-# first probe time with water over the probe (gauge `probe_level` above the probe's 0.026 m).
+# Time: the velocity record's t = 0 is the bore's arrival at the velocity probe (its first point,
+# at 0.009 s, is already 2.1 m/s), so the run's time is shifted by that arrival, the first probe
+# time with water over the probe (gauge `probe_level` above the probe's 0.026 m). The force
+# record cannot share that origin: it stays near zero until 0.38 s, while the column's face is
+# 0.086 m behind the probe (VALIDATION.md). No test yet.
 # Forces: forces.csv, wall `column` (Fx is the streamwise force the data gives).
+# End: 0.55 s, past the force peak and 0.3 s of the velocity record after the bore's arrival at
+#   the probe (0.24 s at d0 = 0.02); run on, a particle passes through the floor at the far
+#   wall at 0.59 s (open, ARCHITECTURE.md).
 # Coarse by default (d0 = 0.02 m: 6 particles across the column) so that it runs in minutes
 # here; the issue's validation resolution is about 1 cm (--set resolution.d0=0.01, hours).
 version: 1
@@ -28,7 +33,6 @@ fluid:
   gravity: 9.81
   regions:
     - { min: [0.0, -0.30, 0.0], max: [0.4, 0.30, 0.3] }
-    - { min: [0.4, -0.30, 0.0], max: [1.6, 0.30, 0.02], carve: true }
 walls:
   - name: tank
     tank: { min: [0.0, -0.30, 0.0], max: [1.6, 0.30, 0.45], open_top: true }
@@ -41,7 +45,7 @@ resolution:
   d0: 0.02
   h_over_d0: 1.3
 simulate:
-  end_time: 1.0
+  end_time: 0.55
   boundary: virtual_marker
   beta: 0.8
   alpha: 0.1
