@@ -28,8 +28,12 @@ const ITERATIONS_PER_ACROSS: f64 = 0.35;
 /// 103 estimated), the only cases with such bodies, so not an independent check.
 const FREE_BODY_ITERATIONS: f64 = 2.5;
 const FREE_BODY_STEPS: f64 = 1.7;
-/// Steps timed (after one untimed step that warms the caches and the solver).
-const TIMED_STEPS: usize = 2;
+/// Steps timed (after one untimed step that warms the caches and the solver): up to
+/// [`TIMED_STEPS`], or fewer once [`TIMED_SECONDS`] have passed. Five, because a body's δp
+/// solves come every few steps (the pivoted box: 0, 58, 1, 0, 1 iterations; two steps gave it
+/// 29 a step against 5.4 over the run and a wall time 2.3× too long).
+const TIMED_STEPS: usize = 5;
+const TIMED_SECONDS: f64 = 5.0;
 /// Bytes of the process before any particle (binary, thread pool, tables): the still tank's
 /// 11.5 MB peak less its 1254 particles.
 const BASE_BYTES: f64 = 8.5e6;
@@ -118,19 +122,26 @@ pub fn free_face_height<const D: usize>(sim: &Simulation<D>) -> f64 {
     }
 }
 
-/// Time [`TIMED_STEPS`] steps of `sim` (after one more), with the driver's probes: the mean
-/// wall time and solve iterations of a step, or `None` if a step fails.
-fn time_steps<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Option<(f64, f64)> {
+/// Time up to [`TIMED_STEPS`] steps of `sim` (after one more), with the driver's probes: the
+/// mean wall time and solve iterations of a step and the steps timed, or `None` if a step
+/// fails.
+fn time_steps<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Option<(f64, f64, usize)> {
     let mut probes = crate::stages::outputs::Outputs::new(case);
     sim.step().ok()?;
     let clock = Instant::now();
     let mut iterations = 0;
-    for _ in 0..TIMED_STEPS {
+    let mut steps = 0;
+    while steps < TIMED_STEPS && (steps == 0 || clock.elapsed().as_secs_f64() < TIMED_SECONDS) {
         iterations += sim.step().ok()?.iterations;
         probes.probe(case, sim);
+        steps += 1;
     }
-    let n = TIMED_STEPS as f64;
-    Some((clock.elapsed().as_secs_f64() / n, iterations as f64 / n))
+    let n = steps as f64;
+    Some((
+        clock.elapsed().as_secs_f64() / n,
+        iterations as f64 / n,
+        steps,
+    ))
 }
 
 /// The estimate for `sim` as set up, to the case's end time. Steps `sim` (it is spent).
@@ -169,10 +180,8 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
     // The run's mean particle count: an inflow's particles grow linearly with time.
     let mean_fluid = nf as f64 + 0.5 * inflow_particles;
     let mean_particles = particles as f64 + 0.5 * inflow_particles;
-    let (step_seconds, timed_iterations, timed_steps) = match time_steps(case, sim) {
-        Some((s, i)) => (s, i, TIMED_STEPS),
-        None => (particles as f64 * BASE * 1e-6, 0.0, 0),
-    };
+    let (step_seconds, timed_iterations, timed_steps) =
+        time_steps(case, sim).unwrap_or((particles as f64 * BASE * 1e-6, 0.0, 0));
     let iterations = if free_body {
         FREE_BODY_ITERATIONS * timed_iterations
     } else if speed > 0.0 {
