@@ -62,10 +62,18 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     }
     if let Some(buffer) = &par.inflow {
         let per_second = buffer.layer.len() as f64 * buffer.velocity[0] / par.d0;
+        let counted = if par.outflow.is_some() {
+            format!(
+                "; the estimates above count {:.0} of them, an outflow deletes what overfills the reach to it",
+                cost.inflow_particles
+            )
+        } else {
+            ", all in the estimates above".to_string()
+        };
         out.push_str(&format!(
-            "\n  inflow: {} particles a layer, {per_second:.0} made per second (about {:.0} to t = {} s, in the estimates above), discharge {:.4e} m{}/s",
+            "\n  inflow: {} particles a layer, {per_second:.0} made per second (about {:.0} to t = {} s{counted}), discharge {:.4e} m{}/s",
             buffer.layer.len(),
-            cost.inflow_particles,
+            cost.inflow_made,
             case.simulate.end_time,
             buffer.section * buffer.velocity[0],
             if D == 2 { "²" } else { "³" },

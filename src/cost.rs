@@ -45,7 +45,9 @@ pub struct Estimate {
     pub free_face: f64,
     /// Mean neighbours of a fluid particle at the start.
     pub neighbours: f64,
-    /// The particles an inflow adds by the end (before the outflow deletes any).
+    /// The particles an inflow makes by the end, and those of them the estimate counts (with an
+    /// outflow, at most what fills the reach to it).
+    pub inflow_made: f64,
     pub inflow_particles: f64,
     /// The speed the Δt limit is taken at: the initial velocity plus the free fall over the
     /// tallest lateral free face of the water (zero for water at rest against walls).
@@ -152,9 +154,19 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
     let particles = nf + sim.state.walls.len();
     let g = par.accel.norm();
     let inflow = par.inflow.as_ref().map_or(0.0, |b| b.velocity.norm());
-    let inflow_particles = par.inflow.as_ref().map_or(0.0, |b| {
+    // An inflow makes a layer every d₀ it travels; with an outflow, the water it adds is at
+    // most what fills the reach from the buffer to the outflow plane at the buffer's section
+    // (the rest is deleted there).
+    let inflow_made = par.inflow.as_ref().map_or(0.0, |b| {
         b.layer.len() as f64 * b.velocity.norm() / par.d0 * end_time
     });
+    let inflow_particles = match (&par.inflow, par.outflow) {
+        (Some(b), Some(x)) => {
+            let reach = b.layer.len() as f64 * (x - b.hi[0]).max(0.0) / par.d0;
+            inflow_made.min((reach - nf as f64).max(0.0))
+        }
+        _ => inflow_made,
+    };
     let free_face = free_face_height(sim);
     let speed = sim.state.fluid.max_speed().max(inflow) + (2.0 * g * free_face).sqrt();
     let dt = par
@@ -195,6 +207,7 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
         particles,
         free_face,
         neighbours: mean_nb,
+        inflow_made,
         inflow_particles,
         speed,
         dt,

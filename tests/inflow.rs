@@ -174,7 +174,7 @@ fn check_counts_the_particles_the_inflow_makes() {
     let case = common::case("inflow_channel_2d.yaml", &[]);
     let text = washout::check::describe::<2>(&case).unwrap();
     assert!(
-        text.contains("inflow: 10 particles a layer, 250 made per second (about 1500 to t = 6 s, in the estimates above), discharge 1.0000e-1 m²/s"),
+        text.contains("inflow: 10 particles a layer, 250 made per second (about 1500 to t = 6 s; the estimates above count 0 of them, an outflow deletes what overfills the reach to it), discharge 1.0000e-1 m²/s"),
         "{text}"
     );
 }
