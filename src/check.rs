@@ -50,7 +50,7 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     }
     for w in warnings
         .into_iter()
-        .chain(crate::voxelize::alignment::warnings(case))
+        .chain(crate::voxelize::alignment::warnings::<D>(case))
     {
         out.push_str(&format!("\n  warning: {w}"));
     }
@@ -61,7 +61,6 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
         ));
     }
     if let Some(buffer) = &par.inflow {
-        let per_second = buffer.layer.len() as f64 * buffer.velocity[0] / par.d0;
         let counted = if par.outflow.is_some() {
             format!(
                 "; the estimates above count {:.0} of them, an outflow deletes what overfills the reach to it",
@@ -71,8 +70,9 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
             ", all in the estimates above".to_string()
         };
         out.push_str(&format!(
-            "\n  inflow: {} particles a layer, {per_second:.0} made per second (about {:.0} to t = {} s{counted}), discharge {:.4e} m{}/s",
+            "\n  inflow: {} particles a layer, {:.0} made per second (about {:.0} to t = {} s{counted}), discharge {:.4e} m{}/s",
             buffer.layer.len(),
+            cost.inflow_per_second,
             cost.inflow_made,
             case.simulate.end_time,
             buffer.section * buffer.velocity[0],

@@ -6,9 +6,9 @@
 //! ("Cost estimate").
 
 use crate::config::model::{BodySupportKind, Case};
+use crate::neighbors::CellGrid;
 use crate::simulation::Simulation;
 use crate::Vector;
-use std::collections::HashMap;
 use std::time::Instant;
 
 /// The relative cost of a particle-step: `BASE + PER_ITERATION` × the solve's iterations, in
@@ -45,8 +45,9 @@ pub struct Estimate {
     pub free_face: f64,
     /// Mean neighbours of a fluid particle at the start.
     pub neighbours: f64,
-    /// The particles an inflow makes by the end, and those of them the estimate counts (with an
-    /// outflow, at most what fills the reach to it).
+    /// The particles an inflow makes a second and by the end, and those of them the estimate
+    /// counts (with an outflow, at most what fills the reach to it).
+    pub inflow_per_second: f64,
     pub inflow_made: f64,
     pub inflow_particles: f64,
     /// The speed the Δt limit is taken at: the initial velocity plus the free fall over the
@@ -77,30 +78,17 @@ fn bytes_per_particle(neighbors: f64) -> (f64, f64) {
 /// column's side, a storage's front), plus d₀. Water that touches walls on every side has none.
 pub fn free_face_height<const D: usize>(sim: &Simulation<D>) -> f64 {
     let d0 = sim.par.d0;
-    let key = |x: &Vector<D>| -> [i64; 3] {
-        let mut k = [0; 3];
-        for (a, c) in k.iter_mut().zip(x.iter()) {
-            *a = (c / d0).floor() as i64;
-        }
-        k
-    };
-    let (fluid, walls) = (&sim.state.fluid.pos, &sim.state.walls.pos);
-    let mut cells: HashMap<[i64; 3], Vec<Vector<D>>> = HashMap::new();
-    for x in fluid.iter().chain(walls.iter()) {
-        cells.entry(key(x)).or_default().push(*x);
+    let fluid = &sim.state.fluid.pos;
+    let particles: Vec<Vector<D>> = fluid.iter().chain(&sim.state.walls.pos).copied().collect();
+    if particles.is_empty() {
+        return 0.0;
     }
-    let occupied = |p: &Vector<D>| {
-        let c = key(p);
-        let reach = |k: usize| if k < D { -1..=1 } else { 0..=0 };
-        reach(0).any(|i| {
-            reach(1).any(|j| {
-                reach(2).any(|l| {
-                    cells
-                        .get(&[c[0] + i, c[1] + j, c[2] + l])
-                        .is_some_and(|v| v.iter().any(|y| (y - p).norm() < 0.5 * d0))
-                })
-            })
-        })
+    let grid = CellGrid::new(&particles, 0.5 * d0, &sim.par.periodic);
+    let mut found = Vec::new();
+    let mut occupied = |p: &Vector<D>| {
+        found.clear();
+        grid.neighbors_into(p, &mut found);
+        !found.is_empty()
     };
     let z = D - 1;
     let (lo, hi) = fluid
@@ -157,9 +145,11 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
     // An inflow makes a layer every d₀ it travels; with an outflow, the water it adds is at
     // most what fills the reach from the buffer to the outflow plane at the buffer's section
     // (the rest is deleted there).
-    let inflow_made = par.inflow.as_ref().map_or(0.0, |b| {
-        b.layer.len() as f64 * b.velocity.norm() / par.d0 * end_time
-    });
+    let inflow_per_second = par
+        .inflow
+        .as_ref()
+        .map_or(0.0, |b| b.layer.len() as f64 * b.velocity.norm() / par.d0);
+    let inflow_made = inflow_per_second * end_time;
     let inflow_particles = match (&par.inflow, par.outflow) {
         (Some(b), Some(x)) => {
             let reach = b.layer.len() as f64 * (x - b.hi[0]).max(0.0) / par.d0;
@@ -207,6 +197,7 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
         particles,
         free_face,
         neighbours: mean_nb,
+        inflow_per_second,
         inflow_made,
         inflow_particles,
         speed,

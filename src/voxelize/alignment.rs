@@ -26,14 +26,9 @@ fn touches_water(case: &Case, min: &[f64], max: &[f64], k: usize, x: f64) -> boo
 }
 
 /// One warning per face of a tank or box beside the water that is not on the lattice.
-pub fn warnings(case: &Case) -> Vec<String> {
+pub fn warnings<const D: usize>(case: &Case) -> Vec<String> {
     let d0 = case.resolution.d0;
-    let origin: Vec<f64> = case
-        .fluid
-        .regions
-        .first()
-        .map(|r| r.min.clone())
-        .unwrap_or_else(|| case.domain.min.clone());
+    let origin = crate::scenario::lattice::<D>(case).origin;
     let axes = ["x", "y", "z"];
     let axis_name = |k: usize| {
         if case.dimension == 2 && k == 1 {
@@ -91,12 +86,12 @@ mod tests {
     fn a_face_beside_the_water_off_the_lattice_is_warned_about() {
         // Aligned, but for the open top (0.53 m, 26.5 d0), which has no face, and the box's top
         // above the water (0.45 m, 22.5 d0).
-        assert!(warnings(&case("1.0", "0.45")).is_empty());
+        assert!(warnings::<2>(&case("1.0", "0.45")).is_empty());
         // The tank's far wall 50.5 d0 out, beside the water's d0-grown region only through
         // the other axes — it is 0.51 m beyond the region, so not either.
-        assert!(warnings(&case("1.01", "0.45")).is_empty());
+        assert!(warnings::<2>(&case("1.01", "0.45")).is_empty());
         // The box's top 10.5 d0 up, inside the water's height.
-        let w = warnings(&case("1.0", "0.21"));
+        let w = warnings::<2>(&case("1.0", "0.21"));
         assert_eq!(w.len(), 1, "{w:?}");
         assert!(
             w[0].starts_with("walls[1].box.max[1] (z = 0.21 m) is 10.500 d0"),
