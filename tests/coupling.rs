@@ -105,3 +105,46 @@ fn spun_pivoted_box_does_not_gain_spin() {
     assert!(first > 0.0 && first < 0.8 * 0.05, "first step ω {first}");
     assert!(worst <= first.abs(), "|ω| grew to {worst} from {first}");
 }
+
+/// The real girder segment submerged in still water on its two bearings
+/// (cases/girder_still_2d.yaml): its webs, flanges and deck are thinner than the kernel support
+/// (one particle thick at d₀ = 0.2, two at 0.1), the case the ghosts behind thin plates exist
+/// for (voxelize::ghost). Over 200 steps the water's vertical load must stay the buoyancy
+/// ρ_w g A within 1 % (the surface integral is exact for a hydrostatic pressure, so 1 % is
+/// the room the still water's own noise needs; measured 2·10⁻⁶), its horizontal load zero within 1 % of that, each
+/// bearing must carry (W − B)/2 within 1 %, and the girder must not move (10⁻⁶ m). Before
+/// the ghosts the load at the first step was −46 kN/m (downward, against +32 kN/m) and the water
+/// blew up within 0.9 s.
+#[test]
+fn submerged_real_girder_on_its_bearings_feels_its_buoyancy() {
+    for d0 in ["0.2", "0.1"] {
+        let case = common::case("girder_still_2d.yaml", &[&format!("resolution.d0={d0}")]);
+        let mut sim = Simulation::<2>::new(&case).unwrap();
+        let body = &sim.state.bodies[0].body;
+        let (x0, mass) = (body.position, body.mass);
+        let g = case.fluid.gravity;
+        let buoyancy = case.fluid.density / 2500.0 * mass * g;
+        let half = 0.5 * (mass * g - buoyancy);
+        let mut worst: f64 = 0.0;
+        for _ in 0..200 {
+            sim.step().unwrap_or_else(|e| panic!("d0 {d0}: {e}"));
+            let load = sim.loads[0].total();
+            let s = &sim.state.bodies[0];
+            let errors = [
+                load[1] / buoyancy - 1.0,
+                load[0] / buoyancy,
+                s.supports[0].force[1] / half - 1.0,
+                s.supports[1].force[1] / half - 1.0,
+            ];
+            worst = errors.iter().fold(worst, |w, e| w.max(e.abs()));
+        }
+        let moved = (sim.state.bodies[0].body.position - x0).norm();
+        eprintln!(
+            "d0 {d0}: t {:.2} s, buoyancy {buoyancy:.1} N/m, largest relative error {worst:.2e}, \
+             moved {moved:.1e} m",
+            sim.state.time
+        );
+        assert!(worst < 0.01, "d0 {d0}: relative error {worst}");
+        assert!(moved < 1e-6, "d0 {d0}: moved {moved} m");
+    }
+}

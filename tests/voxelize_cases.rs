@@ -171,8 +171,10 @@ fn markers_of_particles_at_a_reentrant_edge_reflect_through_the_edge() {
 }
 
 /// A plate 2 d₀ thick (the kernel support is 3 d₀) with water on both sides: after the side
-/// rule no fluid particle pairs with a wall particle of the other side, and no marker reads
-/// fluid of the other side; without it such pairs exist (so the test can fail).
+/// rule no fluid particle over the plate pairs with a wall particle of the other side or
+/// with fluid on the other side, and no marker reads fluid of the other side; without it such
+/// pairs exist (so the test can fail). Water beyond the plate's ends is beside it, not on a
+/// side: it reads the end's particles whatever their normal (isph::side_rule).
 #[test]
 fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
     use washout::config::model::{MeshGeometry, MeshWall};
@@ -197,8 +199,11 @@ fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
     let par = Params::<2>::from_case(&case);
     let (fluid, walls, _) = scenario::build::<2>(&case, par.radius).expect("builds");
     let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
-    let side_of = |z: f64| {
-        if z > top {
+    let side_of = |x: &Vector<2>| {
+        let z = x[1];
+        if x[0] < 0.3 || x[0] > 0.7 {
+            0
+        } else if z > top {
             1
         } else if z < bottom {
             -1
@@ -222,9 +227,12 @@ fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
     let crossing = |list: &washout::neighbors::NeighborList| {
         let mut n = 0;
         for f in 0..fluid.len() {
-            let sf = side_of(fluid.pos[f][1]);
+            let sf = side_of(&fluid.pos[f]);
             for &j in list.of(f) {
                 let Some(w) = (j as usize).checked_sub(fluid.len()) else {
+                    if sf * side_of(&fluid.pos[j as usize]) < 0 {
+                        n += 1;
+                    }
                     continue;
                 };
                 if walls.solid[w] == 1 && serves(w) != 0 && sf != 0 && serves(w) != sf {
@@ -238,14 +246,14 @@ fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
     for &w in &plate_walls {
         for &j in nb.walls.of(w) {
             let j = j as usize;
-            if j < fluid.len() && serves(w) != 0 && side_of(fluid.pos[j][1]) == -serves(w) {
+            if j < fluid.len() && serves(w) != 0 && side_of(&fluid.pos[j]) == -serves(w) {
                 marker_crossing += 1;
             }
         }
     }
     let unfiltered = washout::neighbors::build(&fluid.pos, &nb.all_pos, par.radius, &par.periodic);
     println!(
-        "fluid-wall pairs across the plate: {} unfiltered, {} filtered",
+        "fluid-wall and fluid-fluid pairs across the plate: {} unfiltered, {} filtered",
         crossing(&unfiltered),
         crossing(&nb.fluid)
     );

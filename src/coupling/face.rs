@@ -103,8 +103,11 @@ fn box_samples<const D: usize>(
 
 /// (−∮ p n̂ dA, its moment about the centre of mass) of a body at its pose; `p_wall` holds the
 /// wall pressures of the current iterate. A sample's pressure is the Shepard mean of its wall
-/// particles' extrapolations, over those that bear the water (`WallSet::bears`; none: air,
-/// p = 0), and not below zero: at the water line the wet particles below a sample extrapolate
+/// particles' extrapolations, over those with a wet marker (none: air or the water's first
+/// droplets, whose load the dry walls' pressure pairs carry, isph::step; counting the dry walls
+/// that bear the water here gave the real girder 1.6 MN/m in one step as a surge's spray
+/// touched its flange: a dry wall's Neumann jump holds one droplet off it, and the integral
+/// spreads that pressure over the whole face sample), and not below zero: at the water line the wet particles below a sample extrapolate
 /// the hydrostatic gradient above the surface into a suction (the floating box at d₀ = 0.02
 /// then rolled to 0.03 rad in 3 s and growing; clamped, at most 4·10⁻³ rad).
 pub(crate) fn surface_load<const D: usize>(
@@ -120,7 +123,7 @@ pub(crate) fn surface_load<const D: usize>(
     for s in &link.faces {
         let x = pose.world_point(&s.x);
         let (mut sum, mut weight) = (0.0, 0.0);
-        for &k in s.near.iter().filter(|&&k| walls.bears(k, par.bear_hold)) {
+        for &k in s.near.iter().filter(|&&k| !walls.dry[k]) {
             let wk = par.kernel.w((x - walls.pos[k]).norm());
             let f_rel = walls.f_marker[k] - walls.wall_acc[k];
             sum += wk * (p_wall[k] + par.rho0 * f_rel.dot(&(x - walls.pos[k])));

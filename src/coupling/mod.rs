@@ -36,10 +36,12 @@ use crate::Vector;
 pub(crate) struct Link<const D: usize> {
     pub(crate) solid: u16,
     pub(crate) particles: Vec<usize>,
-    /// Body-frame offsets of the wall particle, its normal and its marker.
+    /// Body-frame offsets of the wall particle, its normal, its marker and (ghosts) its face
+    /// tangent.
     pub(crate) pos: Vec<Vector<D>>,
     pub(crate) normal: Vec<Vector<D>>,
     pub(crate) marker: Vec<Vector<D>>,
+    pub(crate) tangent: Vec<Vector<D>>,
     /// The solid's surface in the body frame (for `<body>.pvd`).
     pub(crate) surface: RawMesh,
     /// Where the pressure load is integrated (face.rs).
@@ -84,6 +86,7 @@ impl<const D: usize> Coupling<D> {
                 pos: particles.iter().map(|&k| walls.pos[k] - x0).collect(),
                 normal: particles.iter().map(|&k| walls.normal[k]).collect(),
                 marker: particles.iter().map(|&k| walls.marker[k] - x0).collect(),
+                tangent: particles.iter().map(|&k| walls.tangent[k]).collect(),
                 particles,
             });
             systems.push(system);
@@ -173,6 +176,7 @@ fn place<const D: usize>(
     for (k, &w) in link.particles.iter().enumerate() {
         walls.pos[w] = pose.world_point(&link.pos[k]);
         walls.normal[w] = pose.rotation * link.normal[k];
+        walls.tangent[w] = pose.rotation * link.tangent[k];
         walls.marker[w] = pose.world_point(&link.marker[k]);
         let v = pose.point_velocity(&link.pos[k]);
         walls.wall_acc[w] = match dt {

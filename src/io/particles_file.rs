@@ -9,7 +9,8 @@
 //! | 8 + 8 | fluid count nf, wall count nw (u64) |
 //! | nf·D·8 ×2, nf·8 | fluid positions, velocities, densities (f64) |
 //! | nw·D·8 ×2, nw·8 | wall positions, unit normals into the fluid, distances (f64) |
-//! | nw·2, nw·4 | wall solid index (u16), side tag (u32) |
+//! | nw·2, nw·4, nw | wall solid index (u16), side tag (u32), ghost flag (u8, 0 or 1) |
+//! | ng·D·8, ng·5·8 | each ghost's face tangent, extent and far face (f64; voxelize::ghost), ng ghosts |
 //! | 8 | FNV-1a 64 checksum of everything before it |
 //!
 //! Markers are not stored: x_v = x_w + 2 d n̂ is recomputed from the stored fields.
@@ -21,7 +22,8 @@ use crate::Vector;
 use std::path::Path;
 
 pub const MAGIC: &[u8; 8] = b"WSHPART\0";
-pub const VERSION: u32 = 1;
+/// 2: the ghost flags (voxelize::ghost).
+pub const VERSION: u32 = 2;
 
 fn put_vectors<const D: usize>(out: &mut Vec<u8>, v: &[Vector<D>]) {
     for x in v {
@@ -58,6 +60,15 @@ pub fn encode<const D: usize>(fluid: &FluidSet<D>, walls: &WallSet<D>) -> Vec<u8
         .side
         .iter()
         .for_each(|s| out.extend_from_slice(&s.to_le_bytes()));
+    out.extend(walls.ghost.iter().map(|&g| u8::from(g)));
+    let ghosts: Vec<usize> = (0..walls.len()).filter(|&w| walls.ghost[w]).collect();
+    let tangents: Vec<Vector<D>> = ghosts.iter().map(|&w| walls.tangent[w]).collect();
+    put_vectors(&mut out, &tangents);
+    let reach: Vec<f64> = ghosts
+        .iter()
+        .flat_map(|&w| walls.reach[w].into_iter().chain([walls.far[w]]))
+        .collect();
+    put_scalars(&mut out, &reach);
     let sum = fnv1a(&out);
     out.extend_from_slice(&sum.to_le_bytes());
     out
@@ -168,9 +179,25 @@ pub fn decode<const D: usize>(bytes: &[u8]) -> Result<(FluidSet<D>, WallSet<D>),
         .chunks_exact(4)
         .map(|c| u32::from_le_bytes(c.try_into().expect("4 bytes")))
         .collect();
+    let ghost = r.take(nw)?.to_vec();
+    if let Some(w) = ghost.iter().position(|&g| g > 1) {
+        return Err(format!(
+            "wall particle {w}: ghost flag {}, expected 0 or 1",
+            ghost[w]
+        ));
+    }
+    let ng = ghost.iter().filter(|&&g| g == 1).count();
+    let tangents = r.vectors::<D>(ng)?;
+    let reach = r.f64s(ng.checked_mul(5).ok_or("count overflows")?)?;
     let mut walls = WallSet::<D>::default();
+    let mut g = 0;
     for w in 0..nw {
         walls.push_with_side(pos[w], normal[w], dist[w], solid[w], side[w]);
+        if ghost[w] == 1 {
+            let e = [0, 1, 2, 3].map(|k| reach[5 * g + k]);
+            walls.set_ghost(w, tangents[g], e, reach[5 * g + 4]);
+            g += 1;
+        }
     }
     if r.at != body.len() {
         return Err(format!("{} bytes after the data", body.len() - r.at));

@@ -101,6 +101,10 @@ fn encode_walls<const D: usize>(w: &mut Writer, s: &WallSet<D>) {
         dry,
         solid,
         side,
+        ghost,
+        tangent,
+        reach,
+        far,
         f_marker,
     } = s;
     vectors(w, pos);
@@ -115,6 +119,10 @@ fn encode_walls<const D: usize>(w: &mut Writer, s: &WallSet<D>) {
     flags(w, dry);
     w.seq(solid, |w, x| w.u32(*x as u32));
     w.seq(side, |w, x| w.u32(*x));
+    flags(w, ghost);
+    vectors(w, tangent);
+    w.seq(reach, |w, e| e.iter().for_each(|x| w.f64(*x)));
+    reals(w, far);
     vectors(w, f_marker);
 }
 
@@ -135,6 +143,16 @@ fn decode_walls<const D: usize>(r: &mut Reader) -> Read<WallSet<D>> {
             u16::try_from(k).map_err(|_| format!("solid index {k} exceeds {}", u16::MAX))
         })?,
         side: r.seq(4, "side tags", |r| r.u32("side tag"))?,
+        ghost: read_flags(r, "ghost flags")?,
+        tangent: read_vectors(r, "ghost tangents")?,
+        reach: r.seq(32, "ghost extents", |r| {
+            let mut e = [0.0; 4];
+            for x in e.iter_mut() {
+                *x = r.f64("ghost extent")?;
+            }
+            Ok(e)
+        })?,
+        far: read_reals(r, "ghost far faces")?,
         f_marker: read_vectors(r, "marker forces")?,
     };
     let lens = [
@@ -149,6 +167,10 @@ fn decode_walls<const D: usize>(r: &mut Reader) -> Read<WallSet<D>> {
         s.dry.len(),
         s.solid.len(),
         s.side.len(),
+        s.ghost.len(),
+        s.tangent.len(),
+        s.reach.len(),
+        s.far.len(),
         s.f_marker.len(),
     ];
     same_length("wall", s.pos.len(), &lens)?;
@@ -347,7 +369,7 @@ mod tests {
         );
         assert_eq!(
             pin,
-            (5, 1605, 0x83a9_72df_b51b_0ec2),
+            (6, 1922, 0xa08d_b902_8d48_b8fa),
             "layout changed: bump FORMAT_VERSION and update this pin"
         );
     }

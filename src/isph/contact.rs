@@ -17,12 +17,15 @@ use crate::Vector;
 use rayon::prelude::*;
 
 /// A fluid particle behind the face of a moving wall particle it lies over (within d₀/2 of
-/// its normal line, closer to it along n̂ than the surface, r·n̂ < d) has crossed the solid's
+/// its normal line, between it and the surface, 0 ≤ r·n̂ < d) has crossed the solid's
 /// surface between two wall particles (a moving body's face sweeping through the fluid
 /// lattice pushed it there; measured on the floating box, whose bottom let particles into its
 /// shell): it is put back d₀/2 in front of that face and loses its normal velocity into it,
 /// relative to the wall's. Fixed walls (and bodies at rest) are left to the isotropic contact
-/// alone, so their results are unchanged.
+/// alone, so their results are unchanged. Water beyond the wall particle (r·n̂ < 0) is on the
+/// solid's far side, not in it: with r·n̂ < d alone the girder's deck particles facing down
+/// threw the water resting on the deck through it, 0.27 m at d₀ = 0.05, and the girder at rest
+/// in still water blew up at its third step.
 fn behind_face<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
@@ -45,7 +48,7 @@ fn behind_face<const D: usize>(
         let n = walls.normal[w];
         let r = par.periodic.displacement(x, &walls.pos[w]);
         let rn = r.dot(&n);
-        if rn < walls.dist[w] && (r - n * rn).norm() < half {
+        if (0.0..walls.dist[w]).contains(&rn) && (r - n * rn).norm() < half {
             *x += n * (walls.dist[w] + half - rn);
             let un = (*u - walls.wall_vel[w]).dot(&n);
             if un < 0.0 {

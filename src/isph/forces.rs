@@ -70,9 +70,18 @@ pub fn lattice_face_flux<const D: usize>(par: &Params<D>) -> f64 {
     sum / par.d0.powi(D as i32 - 1)
 }
 
+/// The pressure pairs' part of a body's load, split by the wall particle's marker: wet, or dry
+/// (a wall the water only presses on, `WallSet::bears`, e.g. under a surge's first droplets).
+/// Each is (force, moment about the centre).
+#[derive(Debug, Clone, Copy)]
+pub struct PressurePairs<const D: usize> {
+    pub wet: (Vector<D>, [f64; 3]),
+    pub dry: (Vector<D>, [f64; 3]),
+}
+
 /// Forces on the wall particles of solid `body`, moments about `centre`, and the pressure
-/// pairs' part of the moment (a moving body replaces the pressure part by the surface integral
-/// at its face, coupling::face); `p` holds fluid then wall pressures.
+/// pairs' part of them (a moving body replaces the wet part by the surface integral at its
+/// face, coupling::face); `p` holds fluid then wall pressures.
 #[allow(clippy::too_many_arguments)]
 pub fn wall_forces<const D: usize>(
     par: &Params<D>,
@@ -83,21 +92,23 @@ pub fn wall_forces<const D: usize>(
     nu_t: &[f64],
     body: u16,
     centre: &Vector<D>,
-) -> (WallForce<D>, [f64; 3]) {
+) -> (WallForce<D>, PressurePairs<D>) {
     let nf = nb.n_fluid;
     let of_body = |j: usize| nb.is_wall(j) && walls.solid[j - nf] == body;
+    // Per fluid particle: F_p on wet walls, F_p on dry walls, F_v (D components each), then
+    // the moments of the three.
+    const N: usize = 18;
     let per_particle = |i: usize| {
-        // F_p, F_v (D components each), then the moments of the two.
-        let mut out = [0.0; 12];
+        let mut out = [0.0; N];
         if !nb.fluid.of(i).iter().any(|&j| of_body(j as usize)) {
             return out;
         }
         let xi = nb.all_pos[i];
-        let mut fp = Vector::<D>::zeros();
-        let mut fv = Vector::<D>::zeros();
-        let mut mom = [[0.0; 3]; 2];
-        let mut add_moment = |part: usize, j: usize, f: &Vector<D>| {
-            let m = moment(&(nb.all_pos[j] - centre), f);
+        let mut f = [Vector::<D>::zeros(); 3];
+        let mut mom = [[0.0; 3]; 3];
+        let mut add = |part: usize, j: usize, pair: &Vector<D>| {
+            f[part] += pair;
+            let m = moment(&(nb.all_pos[j] - centre), pair);
             (0..3).for_each(|k| mom[part][k] += m[k]);
         };
         for &j in nb.fluid.of(i) {
@@ -111,31 +122,35 @@ pub fn wall_forces<const D: usize>(
                 // Fluid i feels −m V (p_i + p_j)/ρ₀ ∇W_ij; the wall the opposite.
                 let pair =
                     par.kernel.grad(&rij, r) * (par.mass * par.volume * (p[i] + p[j]) / par.rho0);
-                fp += pair;
-                add_moment(0, j, &pair);
+                add(usize::from(walls.dry[j - nf]), j, &pair);
             }
             let nu = par.nu + nu_t[i];
-            let f = par.kernel.laplacian_weight(r);
-            let pair = -(vel[i] - walls.vel_visc[j - nf]) * (par.mass * par.volume * 2.0 * nu * f);
-            fv += pair;
-            add_moment(1, j, &pair);
+            let lap = par.kernel.laplacian_weight(r);
+            let pair =
+                -(vel[i] - walls.vel_visc[j - nf]) * (par.mass * par.volume * 2.0 * nu * lap);
+            add(2, j, &pair);
         }
-        out[..D].copy_from_slice(fp.as_slice());
-        out[D..2 * D].copy_from_slice(fv.as_slice());
-        out[2 * D..2 * D + 3].copy_from_slice(&mom[0]);
-        out[2 * D + 3..2 * D + 6].copy_from_slice(&mom[1]);
+        for part in 0..3 {
+            out[part * D..(part + 1) * D].copy_from_slice(f[part].as_slice());
+            out[9 + 3 * part..12 + 3 * part].copy_from_slice(&mom[part]);
+        }
         out
     };
-    let parts: Vec<[f64; 12]> = (0..nf).into_par_iter().map(per_particle).collect();
+    let parts: Vec<[f64; N]> = (0..nf).into_par_iter().map(per_particle).collect();
     let sum = |k: usize| crate::reduce::sum(nf, |i| parts[i][k]);
-    let pressure_moment = [0, 1, 2].map(|k| sum(2 * D + k) / par.face_flux);
+    let flux = par.face_flux;
+    let force = |part: usize| Vector::<D>::from_fn(|k, _| sum(part * D + k));
+    let moment_of = |part: usize| [0, 1, 2].map(|k| sum(9 + 3 * part + k));
+    let scaled = |part: usize| (force(part) / flux, moment_of(part).map(|m| m / flux));
+    let (wet, dry) = (scaled(0), scaled(1));
+    let viscous_moment = moment_of(2);
     (
         WallForce {
-            pressure: Vector::<D>::from_fn(|k, _| sum(k) / par.face_flux),
-            viscous: Vector::<D>::from_fn(|k, _| sum(D + k)),
-            moment: [0, 1, 2].map(|k| pressure_moment[k] + sum(2 * D + 3 + k)),
+            pressure: wet.0 + dry.0,
+            viscous: force(2),
+            moment: [0, 1, 2].map(|k| wet.1[k] + dry.1[k] + viscous_moment[k]),
         },
-        pressure_moment,
+        PressurePairs { wet, dry },
     )
 }
 

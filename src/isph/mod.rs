@@ -12,6 +12,7 @@ mod params;
 mod ppe;
 mod predictor;
 mod shifting;
+mod side_rule;
 mod sps;
 mod state;
 mod step;

@@ -2,15 +2,13 @@
 //! for virtual-marker walls, the wall particles themselves for dummy walls) against the union
 //! of fluid and wall particles. Index j < n_fluid is fluid j, j ≥ n_fluid is wall j − n_fluid.
 //!
-//! Side rule for side-tagged (mesh) walls, so that across a plate thinner than the kernel
-//! support fluid on one side never reads the other side (DESIGN §2): a fluid particle f pairs
-//! with wall particle w only when it lies on w's side, (x_f − x_w)·n̂_w > 0, and w's marker
-//! reads fluid only on that side too. Walls of analytic solids are not filtered.
+//! Side-tagged (mesh) walls are filtered by the side rule (side_rule.rs).
 
+use super::side_rule::SideRule;
 use super::Params;
 use crate::config::model::BoundaryKind;
 use crate::neighbors::{self, NeighborList};
-use crate::particles::{FluidSet, WallSet, NO_SIDE};
+use crate::particles::{FluidSet, WallSet};
 use crate::Vector;
 
 pub struct Neighborhood<const D: usize> {
@@ -34,22 +32,30 @@ impl<const D: usize> Neighborhood<D> {
             BoundaryKind::Dummy => &walls.pos,
         };
         let wl = neighbors::build(probes, &all_pos, par.radius, &par.periodic);
-        let (fl, wl) = if walls.side.iter().any(|&s| s != NO_SIDE) {
-            let facing = |f: usize, w: usize| {
-                walls.side[w] == NO_SIDE
-                    || par
-                        .periodic
-                        .displacement(&fluid_pos[f], &walls.pos[w])
-                        .dot(&walls.normal[w])
-                        > 0.0
-            };
-            let j_wall = |j: u32| (j as usize).checked_sub(n);
-            (
-                fl.retain(|f, j| j_wall(j).is_none_or(|w| facing(f, w))),
-                wl.retain(|w, j| j_wall(j).is_some() || facing(j as usize, w)),
-            )
-        } else {
-            (fl, wl)
+        let (fl, wl) = match SideRule::new(par, walls) {
+            Some(rule) => {
+                let j_wall = |j: u32| (j as usize).checked_sub(n);
+                let fl = fl.retain(|f, j| j_wall(j).is_none_or(|w| rule.reads(&fluid_pos[f], w)));
+                let faces = rule.occluding_faces(&fl, n);
+                let hidden = |a: usize, b: usize| rule.hidden_behind(&faces[a], &fluid_pos[b]);
+                let markers = par.boundary == BoundaryKind::VirtualMarker;
+                (
+                    fl.retain(|f, j| {
+                        let j = j as usize;
+                        j >= n || !(hidden(f, j) || hidden(j, f))
+                    }),
+                    // A dummy probe is the wall particle itself: its walls are not filtered.
+                    wl.retain(|w, j| match j_wall(j) {
+                        None => walls.visible_from(
+                            w,
+                            &par.periodic
+                                .displacement(&fluid_pos[j as usize], &walls.pos[w]),
+                        ),
+                        Some(k) => !markers || rule.reads(&walls.marker[w], k),
+                    }),
+                )
+            }
+            None => (fl, wl),
         };
         Neighborhood {
             n_fluid: fluid_pos.len(),

@@ -137,15 +137,15 @@ pub fn step<const D: usize>(
         let points = c.load_points(&st.bodies);
         loop {
             sub_iterations += 1;
-            // The pressure part of each load is the surface integral at the body's face
-            // (coupling::face: the pair forces' sum over a turned corner is not the integral
-            // of a linear pressure), the viscous part the pair forces'.
+            // The pressure part of each load is the surface integral at the body's face over
+            // its wet walls (coupling::face: the pair forces' sum over a turned corner is not
+            // the integral of a linear pressure), the viscous part the pair forces'.
             let faces = c.pressure_loads(par, &st.bodies, &st.walls, &p[nf..]);
             loads = points
                 .iter()
                 .zip(&faces)
                 .map(|((solid, centre), (f, m))| {
-                    let (pair, pm) = super::wall_forces(
+                    let (pair, pressure) = super::wall_forces(
                         par,
                         &nb,
                         &p,
@@ -155,10 +155,14 @@ pub fn step<const D: usize>(
                         *solid,
                         centre,
                     );
+                    // The wet walls' pressure by the face integral, the dry walls' (pressed
+                    // by the water's first droplets) by their pairs, which carry no more than
+                    // the droplets' momentum.
+                    let (wet, dry) = (pressure.wet, pressure.dry);
                     WallForce {
-                        pressure: *f,
+                        pressure: *f + dry.0,
                         viscous: pair.viscous,
-                        moment: [0, 1, 2].map(|k| pair.moment[k] - pm[k] + m[k]),
+                        moment: [0, 1, 2].map(|k| pair.moment[k] - wet.1[k] + m[k]),
                     }
                 })
                 .collect();

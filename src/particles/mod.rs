@@ -122,7 +122,22 @@ pub struct WallSet<const D: usize> {
     /// tells the two sides of a plate thinner than the kernel support apart; [`NO_SIDE`] for
     /// analytic solids.
     pub side: Vec<u32>,
+    /// A ghost behind a thin plate (voxelize::ghost): outside the solid, in the water of the
+    /// plate's other face, seen only by water in front of its own face.
+    pub ghost: Vec<bool>,
+    /// A ghost's face tangent u (unit; zero for other wall particles), and how far its flat face
+    /// reaches from the ghost's foot along −u, +u, −v, +v (v = n̂ × u in 3D): water beyond that
+    /// extent does not see the ghost (voxelize::ghost).
+    pub tangent: Vec<Vector<D>>,
+    pub reach: Vec<[f64; 4]>,
+    /// A ghost's distance along n̂ to where its plate ends behind the face (negative inside
+    /// the plate); water below it is on the plate's other side.
+    pub far: Vec<f64>,
 }
+
+/// How far inside a face's edge [m] a point must project to count as over the face: far
+/// above the round-off of coordinates of thousands of metres, far below any spacing.
+const EDGE_SLOP: f64 = 1e-9;
 
 /// The side tag of wall particles of analytic solids.
 pub const NO_SIDE: u32 = u32::MAX;
@@ -150,6 +165,10 @@ impl<const D: usize> WallSet<D> {
         side: u32,
     ) {
         self.side.push(side);
+        self.ghost.push(false);
+        self.tangent.push(Vector::<D>::zeros());
+        self.reach.push([0.0; 4]);
+        self.far.push(0.0);
         self.solid.push(solid);
         self.f_marker.push(Vector::<D>::zeros());
         self.pos.push(pos);
@@ -162,6 +181,57 @@ impl<const D: usize> WallSet<D> {
         self.vel_div.push(Vector::<D>::zeros());
         self.p.push(0.0);
         self.dry.push(true);
+    }
+
+    /// Makes wall particle w a ghost (voxelize::ghost) with its face's tangent, extent and
+    /// far face.
+    pub fn set_ghost(&mut self, w: usize, tangent: Vector<D>, reach: [f64; 4], far: f64) {
+        self.ghost[w] = true;
+        self.tangent[w] = tangent;
+        self.reach[w] = reach;
+        self.far[w] = far;
+    }
+
+    /// Whether water at r = x − x_w (a displacement from wall particle w) can see it (the
+    /// side rule, isph::neighborhood): any wall of an analytic solid; a side-tagged one from
+    /// in front of it, r·n̂ > 0; a ghost from in front of its face, r·n̂ > d, within the
+    /// face's extent.
+    pub fn visible_from(&self, w: usize, r: &Vector<D>) -> bool {
+        if self.side[w] == NO_SIDE {
+            return true;
+        }
+        let n = self.normal[w];
+        if !self.ghost[w] {
+            return r.dot(&n) > 0.0;
+        }
+        r.dot(&n) > self.dist[w] && self.over_face(w, r)
+    }
+
+    /// Whether the point r from ghost w lies beyond its plate, within the face's extent: water
+    /// there is on the plate's other side, hidden from the water that sees w.
+    pub fn hides(&self, w: usize, r: &Vector<D>) -> bool {
+        r.dot(&self.normal[w]) < self.far[w] && self.over_face(w, r)
+    }
+
+    /// Whether r from ghost w projects onto its face, strictly inside the extent along u and
+    /// v: water exactly over a face's edge (a lattice point on the plane of a deck's end) is
+    /// beside the plate, neither seeing its ghosts nor hidden by them.
+    fn over_face(&self, w: usize, r: &Vector<D>) -> bool {
+        let (n, u, e) = (self.normal[w], self.tangent[w], self.reach[w]);
+        let within = |s: f64, lo: f64, hi: f64| s > EDGE_SLOP - lo && s < hi - EDGE_SLOP;
+        let along_v = match crate::voxelize::bitangent(&n, &u) {
+            Some(v) => within(r.dot(&v), e[2], e[3]),
+            None => true,
+        };
+        within(r.dot(&u), e[0], e[1]) && along_v
+    }
+
+    /// Whether ghosts a and b stand for the same flat face (same normal and plane; their
+    /// extents are each measured from their own foot on it).
+    pub fn same_face(&self, a: usize, b: usize) -> bool {
+        let plane = |w: usize| (self.pos[w] + self.normal[w] * self.dist[w]).dot(&self.normal[w]);
+        (self.normal[a] - self.normal[b]).norm() < 1e-9
+            && (plane(a) - plane(b)).abs() < 1e-9 * (1.0 + plane(a).abs())
     }
 
     /// Whether wall w takes part in the pressure gradient of the fluid: a wet wall always; a dry
@@ -186,6 +256,10 @@ impl<const D: usize> WallSet<D> {
                     &self.solid.iter().map(|&s| s as u32).collect::<Vec<_>>(),
                 ),
                 Field::ids("side", &self.side),
+                Field::ids(
+                    "ghost",
+                    &self.ghost.iter().map(|&g| u32::from(g)).collect::<Vec<_>>(),
+                ),
             ],
         }
     }

@@ -99,7 +99,7 @@ pub fn build<const D: usize>(
                         -s
                     )));
                 }
-                if s < 0.0 {
+                if voxelize::in_solid(s, d0) {
                     report.dropped += 1;
                     continue;
                 }
@@ -165,7 +165,11 @@ fn fill_buffer<const D: usize>(
     }
     for idx in &buffer.fill {
         let x = lattice.point(idx);
-        if solids.distance(&x).is_some_and(|(s, _, _)| s < 0.0) || !seen.insert(*idx) {
+        if solids
+            .distance(&x)
+            .is_some_and(|(s, _, _)| voxelize::in_solid(s, d0))
+            || !seen.insert(*idx)
+        {
             continue;
         }
         fluid.push(x, buffer.velocity, case.fluid.density);

@@ -105,12 +105,15 @@ pub fn run<const D: usize>(case: &Case, dir: &Path) -> Result<Summary, VoxelizeE
         .collect();
     let (advice, warnings) = advice::advice(case);
     // Stored per particle while simulating: see check.rs; here the particle file's own size.
-    let bytes = (fluid.len() * (2 * D + 1) * 8 + walls.len() * ((2 * D + 1) * 8 + 6)) as f64;
+    let ghosts = walls.ghost.iter().filter(|&&g| g).count();
+    let bytes = (fluid.len() * (2 * D + 1) * 8
+        + walls.len() * ((2 * D + 1) * 8 + 7)
+        + ghosts * (D + 5) * 8) as f64;
     let report = json!({
         "case": case.path.display().to_string(),
         "dimension": D, "d0_m": case.resolution.d0, "kernel_support_m": par.radius,
         "counts": {"fluid": fluid.len(), "walls": walls.len(), "walls_per_solid": per_solid,
-                   "dropped_next_to_walls": setup.dropped},
+                   "ghosts_behind_thin_parts": ghosts, "dropped_next_to_walls": setup.dropped},
         "memory_estimate_mb": {"particle_file": bytes / 1e6},
         "seconds": {"particles": seconds, "mass_comparison": mass_seconds, "writing": write_seconds},
         "mass_properties": masses,
