@@ -15,11 +15,15 @@
 //!   band, (uⁿ_v − u_wall)·n̂/Δt: with a_w it makes the jump ρ₀ (u*_v − v_wall^{n+1})·n̂/Δt,
 //!   the Neumann condition of the projection, so the water follows the wall's normal velocity
 //!   itself, not only its change (a box started spinning lost no spin to the water at its
-//!   first step, and the water it swept was only squeezed). Deeper layers keep the one-sided
-//!   term: their markers lie 3d₀/2 and 5d₀/2 into the water, where the flow's normal velocity
-//!   is not the wall's, and the jump multiplies that difference by 2d (on all layers the spun
-//!   pivoted box's |ω| grew from 0.018 to 0.14 rad/s in 2 s; on the first only, with the
-//!   surface-integral load, 0.009–0.018; ARCHITECTURE.md, "Moving bodies").
+//!   first step, and the water it swept was only squeezed). Deeper layers of a moving wall
+//!   have no impact term: their markers lie 3d₀/2 and 5d₀/2 (a thin part's ghosts up to 6d₀)
+//!   into the water, where the flow's normal velocity is not the wall's, and the jump
+//!   multiplies that difference by 2d (two-sided on all layers the spun pivoted box's |ω| grew
+//!   from 0.018 to 0.14 rad/s in 2 s; on the first only, with the surface-integral load,
+//!   0.009–0.018; one-sided on the deeper ones, the real girder's face took the oncoming
+//!   surge's 12 m/s over 2d ≤ 1.2 m as a pressure: spikes of 1.5 MN/m in single steps as the
+//!   water reached it, against about 0.3 MN/m without; ARCHITECTURE.md, "Moving bodies").
+//!   Fixed walls keep the one-sided term on every layer (their validated results unchanged).
 //!
 //! p_v is interpolated over fluid *and* wet wall neighbours, the wall pressures being unknowns
 //! of the same solve: a Shepard sum over fluid alone is biased towards the interior and lowers
@@ -63,10 +67,11 @@ pub fn marker_accel<const D: usize>(
             // A wall is moving when it has a velocity or an acceleration (as in contact.rs).
             let relative = (un - uw).dot(&n);
             let moving = uw != Vector::<D>::zeros() || walls.wall_acc[w] != Vector::<D>::zeros();
-            let approach = if moving && walls.dist[w] < par.d0 {
-                relative
-            } else {
-                (relative + APPROACH_DEADBAND * par.kernel.h / dt).min(0.0)
+            let first_layer = walls.dist[w] < par.d0;
+            let approach = match (moving, first_layer) {
+                (true, true) => relative,
+                (true, false) => 0.0,
+                (false, _) => (relative + APPROACH_DEADBAND * par.kernel.h / dt).min(0.0),
             };
             (us - un) / dt + n * (approach / dt)
         })
