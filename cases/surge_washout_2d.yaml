@@ -20,11 +20,13 @@
 # - Outflow: water is deleted at x = 120 m.
 # - Resolution: d0 = 0.2 m (the 1.6 m girder 8 d0 tall, its 0.2 m webs one d0: coarse; the
 #   paper used 0.06 m in 3D).
-# End: t = 3.5 s. The surge reaches the girder at 2.78 s, slides it from 2.8 s and pushes it
-#   off its upstream bearing's seat at 3.16 s; it falls and turns. Run on, the coupling blows
-#   up at 4.02 s on the water squeezed under the falling girder (ARCHITECTURE.md, open
-#   problems), so the run stops while the girder falls. (Before the face-integral load of
-#   moving bodies, 2026-12-17, the pair-force load let it slide only from 3.35 s.)
+# End: t = 3.5 s. The surge reaches the girder's bottom flanges at 2.78 s, slides it from
+#   2.88 s (F_x 0.1-0.4 MN/m, about rho U^2 over its depth), lifts it off both bearings at
+#   3.12 s (F_z 222 kN/m against its weight of 81 kN/m) and carries it downstream, at 6.8 m/s
+#   and turned 0.15 rad by 3.5 s (VALIDATION.md). Since 2026-12-17 the girder's webs, flanges
+#   and deck, one particle thick here, have ghosts behind them (ARCHITECTURE.md "Thin parts"):
+#   before, the water leaked through them and the girder sank under its own load in still
+#   water (cases/girder_still_2d.yaml).
 # The main job (pipeline.yaml): `cargo run --release -- run`, or stage by stage
 #   `cargo run --release -- simulate cases/surge_washout_2d.yaml`, then `post` and `report`.
 #   Results in VALIDATION.md.
