@@ -1,8 +1,10 @@
 //! Faces of tanks and boxes off the case lattice (DESIGN §3). Lattice points sit at
 //! origin + (i + ½) d₀, so a face at origin + i d₀ lies half a spacing from the particles on
-//! both sides. A face elsewhere leaves the fluid closer to it than d₀/2 — on it, when it is a
-//! whole d₀ out — and the wall's first layer further than d₀/2 inside: a 0.61 m tank at
-//! d₀ = 0.02 (30.5 d₀) puts a row of water on one side wall, which leaks through it.
+//! both sides. A face elsewhere leaves the fluid closer to it than d₀/2 and the wall's first
+//! layer further than d₀/2 inside; a face on a row of lattice points makes that row walls at
+//! d₀/4 from a face taken d₀/4 in front of them (voxelize::in_solid): a 0.61 m tank at
+//! d₀ = 0.02 (30.5 d₀) moves one side wall d₀/4 into the water (before 2026-12-17 the row was
+//! water, which leaked through it).
 
 use crate::config::model::{Case, Solid};
 
@@ -56,7 +58,7 @@ pub fn warnings<const D: usize>(case: &Case) -> Vec<String> {
                 let cells = (x - origin[k]) / d0;
                 if (cells - cells.round()).abs() > TOLERANCE {
                     out.push(format!(
-                        "walls[{w}].{kind}.{bound}[{k}] ({} = {x} m) is {cells:.3} d0 from the lattice origin, not a whole number: the nearest lattice points are {:.3} d0 from it instead of 0.5 (fluid on or against the face can leak through it); make the distances multiples of d0 = {d0} m",
+                        "walls[{w}].{kind}.{bound}[{k}] ({} = {x} m) is {cells:.3} d0 from the lattice origin, not a whole number: the nearest lattice points are {:.3} d0 from it instead of 0.5 (the wall stands off its face, and fluid against it can leak through it); make the distances multiples of d0 = {d0} m",
                         axis_name(k),
                         (cells - cells.floor() - 0.5).abs(),
                     ));
