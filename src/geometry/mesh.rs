@@ -22,6 +22,14 @@ use std::path::{Path, PathBuf};
 /// Barycentric tolerance below which the closest point counts as on an edge or vertex.
 const ON_FEATURE: f64 = 1e-9;
 
+/// Barycentric coordinates (λ₀, λ₁, λ₂) of a point in a face's plane, the Gram determinant
+/// of the face's edges from its first vertex (≤ 0: degenerate), and the longer of those edges.
+pub struct Barycentric {
+    pub lambda: [f64; 3],
+    pub denom: f64,
+    pub longest_edge: f64,
+}
+
 pub struct MeshSolid {
     /// The file it came from (for messages).
     pub source: PathBuf,
@@ -137,16 +145,8 @@ impl MeshSolid {
         let (proj, (face, _)) = self.trimesh.project_local_point_and_get_location(x, false);
         let fi = face as usize;
         let f = self.mesh.faces[fi];
-        let [a, b, c] = f.map(|i| v3(self.mesh.vertices[i as usize]));
         let p = proj.point;
-        // Barycentric coordinates of p (Ericson, Real-Time Collision Detection, §3.4).
-        let (v0, v1, v2) = (b - a, c - a, p - a);
-        let (d00, d01, d11) = (v0.dot(v0), v0.dot(v1), v1.dot(v1));
-        let (d20, d21) = (v2.dot(v0), v2.dot(v1));
-        let denom = d00 * d11 - d01 * d01;
-        let l1 = (d11 * d20 - d01 * d21) / denom;
-        let l2 = (d00 * d21 - d01 * d20) / denom;
-        let lambda = [1.0 - l1 - l2, l1, l2];
+        let lambda = self.barycentric(fi, [p.x, p.y, p.z]).lambda;
         if let Some(k) = (0..3).find(|&k| lambda[k] > 1.0 - ON_FEATURE) {
             return (p, fi, self.vertex_normal[f[k] as usize], false);
         }
@@ -155,6 +155,23 @@ impl MeshSolid {
             return (p, fi, self.edge_normal[fi][k], false);
         }
         (p, fi, self.face_normal[fi], true)
+    }
+
+    /// Barycentric coordinates of p in the plane of face `fi` (Ericson, Real-Time Collision
+    /// Detection, §3.4).
+    pub fn barycentric(&self, fi: usize, p: [f64; 3]) -> Barycentric {
+        let [a, b, c] = self.mesh.faces[fi].map(|i| v3(self.mesh.vertices[i as usize]));
+        let (v0, v1, v2) = (b - a, c - a, v3(p) - a);
+        let (d00, d01, d11) = (v0.dot(v0), v0.dot(v1), v1.dot(v1));
+        let (d20, d21) = (v2.dot(v0), v2.dot(v1));
+        let denom = d00 * d11 - d01 * d01;
+        let l1 = (d11 * d20 - d01 * d21) / denom;
+        let l2 = (d00 * d21 - d01 * d20) / denom;
+        Barycentric {
+            lambda: [1.0 - l1 - l2, l1, l2],
+            denom,
+            longest_edge: d00.max(d11).sqrt(),
+        }
     }
 
     /// (signed distance, unit normal into the fluid, closest face) at x; negative inside.

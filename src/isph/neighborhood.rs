@@ -46,11 +46,7 @@ impl<const D: usize> Neighborhood<D> {
                     }),
                     // A dummy probe is the wall particle itself: its walls are not filtered.
                     wl.retain(|w, j| match j_wall(j) {
-                        None => walls.visible_from(
-                            w,
-                            &par.periodic
-                                .displacement(&fluid_pos[j as usize], &walls.pos[w]),
-                        ),
+                        None => rule.sees(&fluid_pos[j as usize], w),
                         Some(k) => !markers || rule.reads(&walls.marker[w], k),
                     }),
                 )

@@ -55,7 +55,8 @@ impl<'a, const D: usize> SideRule<'a, D> {
         })
     }
 
-    fn sees(&self, x: &Vector<D>, w: usize) -> bool {
+    /// Whether water at x can see wall particle w (`WallSet::visible_from`).
+    pub(super) fn sees(&self, x: &Vector<D>, w: usize) -> bool {
         let r = self.par.periodic.displacement(x, &self.walls.pos[w]);
         self.walls.visible_from(w, &r)
     }

@@ -198,23 +198,17 @@ fn section_faces(section: &Section, x: [f64; 2], eps: f64, mut f: impl FnMut([f6
 /// Triangles with x's foot inside them (barycentric coordinates, Ericson, Real-Time
 /// Collision Detection, §3.4).
 fn mesh_faces(mesh: &MeshSolid, x: [f64; 3], eps: f64, mut f: impl FnMut([f64; 3], f64, u32)) {
-    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     for (fi, face) in mesh.mesh.faces.iter().enumerate() {
-        let [a, b, c] = face.map(|i| mesh.mesh.vertices[i as usize]);
+        let a = mesh.mesh.vertices[face[0] as usize];
         let n = mesh.face_normal(fi);
-        let depth = dot(sub(a, x), n);
+        let depth = (0..3).map(|k| (a[k] - x[k]) * n[k]).sum::<f64>();
         let foot = [0, 1, 2].map(|k| x[k] + depth * n[k]);
-        let (v0, v1, v2) = (sub(b, a), sub(c, a), sub(foot, a));
-        let (d00, d01, d11) = (dot(v0, v0), dot(v0, v1), dot(v1, v1));
-        let (d20, d21) = (dot(v2, v0), dot(v2, v1));
-        let denom = d00 * d11 - d01 * d01;
-        if denom <= 0.0 {
+        let bary = mesh.barycentric(fi, foot);
+        if bary.denom <= 0.0 {
             continue;
         }
-        let l1 = (d11 * d20 - d01 * d21) / denom;
-        let l2 = (d00 * d21 - d01 * d20) / denom;
-        let slack = eps / d00.max(d11).sqrt();
+        let [_, l1, l2] = bary.lambda;
+        let slack = eps / bary.longest_edge;
         if l1 > -slack && l2 > -slack && l1 + l2 < 1.0 + slack {
             f(n, depth, fi as u32);
         }
