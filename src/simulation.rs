@@ -56,12 +56,12 @@ impl<const D: usize> Simulation<D> {
         walls: WallSet<D>,
         setup: SetupReport,
     ) -> Self {
+        let mut walls = walls;
+        let (coupling, bodies) = Coupling::new(case, &mut walls, &mut fluid);
         let order = neighbors::cell_order(&fluid.pos, par.radius);
         fluid.permute(&order);
         let u0 = fluid.max_speed();
         let nf = fluid.len();
-        let mut walls = walls;
-        let (coupling, bodies) = Coupling::new(case, &mut walls);
         let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
         crate::boundary::update_velocities(&par, &nb, &mut walls, &fluid.vel);
         let (rho0, _) = isph::density_and_surface(&par, &nb, &walls);
@@ -77,8 +77,9 @@ impl<const D: usize> Simulation<D> {
             nu_t: vec![0.0; nf],
             bodies,
             flow,
+            pressure_accel: Vec::new(),
         };
-        let solids = Solids::from_config(&case.walls);
+        let solids = Solids::from_config(&case.walls, &case.bodies);
         Simulation {
             surface: SurfaceIntegral::new(&par, &solids, &state.walls),
             centres: case.walls.iter().map(crate::forces::centre).collect(),
@@ -96,10 +97,11 @@ impl<const D: usize> Simulation<D> {
             let order = neighbors::cell_order(&self.state.fluid.pos, self.par.radius);
             self.state.fluid.permute(&order);
         }
-        let (report, loads) = if self.coupling.is_empty() {
+        let (report, mut loads) = if self.coupling.has_no_force_bodies() {
             isph::step(&self.par, &mut self.state, None)?
         } else {
-            let mut relax = Relaxation::new(&self.coupling, &self.state.bodies);
+            let forced = &self.state.bodies[..self.coupling.force_bodies()];
+            let mut relax = Relaxation::new(&self.coupling, forced);
             let (mut report, loads) = isph::step(&self.par, &mut self.state, Some(&mut relax))?;
             report.coupling_converged = !relax.stalled;
             (report, loads)
@@ -107,6 +109,12 @@ impl<const D: usize> Simulation<D> {
         let st = &mut self.state;
         self.coupling
             .advance(&mut st.bodies, &mut st.walls, &loads, report.dt);
+        loads.extend(self.coupling.advance_pms(
+            &mut st.bodies,
+            &mut st.fluid,
+            &st.pressure_accel,
+            report.dt,
+        ));
         self.loads = loads;
         scenario::flow::exchange(&self.par, &mut self.state, report.dt);
         Ok(report)

@@ -114,11 +114,23 @@ fn spun_pivoted_box_does_not_gain_spin() {
 /// the room the still water's own noise needs; measured 2·10⁻⁶), its horizontal load zero within 1 % of that, each
 /// bearing must carry (W − B)/2 within 1 %, and the girder must not move (10⁻⁶ m). Before
 /// the ghosts the load at the first step was −46 kN/m (downward, against +32 kN/m) and the water
-/// blew up within 0.9 s.
+/// blew up within 0.9 s. The same holds for the girder as a PMS body (coupling::pms), whose
+/// mass, and so whose buoyancy ρ_w/ρ_s M g, are its particles' (3 % under the section's at
+/// d₀ = 0.2: the lattice's area), from its second step on: in its first step the projection
+/// moves the body as the free heavy fluid it solves it as, and 1.7 % of the buoyancy goes to
+/// setting the water around it moving (its added mass) before the bearings stop it; from the
+/// second step on within 0.6 %, after ten within 0.15 %. At d₀ = 0.1 the PMS girder does not
+/// hold (its load strays 12 % within 1 s: the supports act after the projection,
+/// ARCHITECTURE.md "PMS bodies"), so it is tested at d₀ = 0.2 only.
 #[test]
 fn submerged_real_girder_on_its_bearings_feels_its_buoyancy() {
-    for d0 in ["0.2", "0.1"] {
-        let case = common::case("girder_still_2d.yaml", &[&format!("resolution.d0={d0}")]);
+    for (d0, coupling) in [("0.2", "force"), ("0.1", "force"), ("0.2", "pms")] {
+        let sets = [
+            format!("resolution.d0={d0}"),
+            format!("walls[1].body.coupling={coupling}"),
+        ];
+        let case = common::case("girder_still_2d.yaml", &[&sets[0], &sets[1]]);
+        let d0 = format!("{d0} {coupling}");
         let mut sim = Simulation::<2>::new(&case).unwrap();
         let body = &sim.state.bodies[0].body;
         let (x0, mass) = (body.position, body.mass);
@@ -126,8 +138,11 @@ fn submerged_real_girder_on_its_bearings_feels_its_buoyancy() {
         let buoyancy = case.fluid.density / 2500.0 * mass * g;
         let half = 0.5 * (mass * g - buoyancy);
         let mut worst: f64 = 0.0;
-        for _ in 0..200 {
+        for step in 0..200 {
             sim.step().unwrap_or_else(|e| panic!("d0 {d0}: {e}"));
+            if coupling == "pms" && step == 0 {
+                continue;
+            }
             let load = sim.loads[0].total();
             let s = &sim.state.bodies[0];
             let errors = [

@@ -41,7 +41,7 @@ fn run_still<const D: usize>(case: &Case, steps: u64) -> (Still, Simulation<D>) 
         .body_forces()
         .iter()
         .fold(Vector::<D>::zeros(), |f, b| f + b.surface);
-    let solids = Solids::<D>::from_config(&case.walls);
+    let solids = Solids::<D>::from_config(&case.walls, &case.bodies);
     let inside = sim
         .state
         .fluid

@@ -90,19 +90,28 @@ pub(super) fn pressure_rows<const D: usize>(
             let me = (nf + w) as u32;
             // A moving wall carries its acceleration into the condition: ∂p/∂n̂ = ρ₀ (f − a_w)·n̂.
             let f = walls.f_marker[w] - walls.wall_acc[w];
-            let jump = -2.0 * walls.dist[w] * par.rho0 * f.dot(&walls.normal[w]);
+            let jump = |rho: f64| -2.0 * walls.dist[w] * rho * f.dot(&walls.normal[w]);
             if walls.dry[w] {
                 // Above the water line p_v is atmospheric: only the Neumann jump remains, which
                 // is zero on a side wall and holds a thin film or a falling jet off a floor.
-                return (vec![(me, 1.0)], jump);
+                return (vec![(me, 1.0)], jump(par.rho0));
             }
             let mut entries = mls_weights(par, nb, walls, &walls.marker[w], w);
+            // ρ at the marker: ρ₀, or interpolated where a PMS body's particles are read.
+            let rho = if nb.density.is_empty() {
+                par.rho0
+            } else {
+                entries
+                    .iter()
+                    .map(|&(j, wt)| wt * nb.rho(par, j as usize))
+                    .sum()
+            };
             // Row: p_w − Σ_j w_vj p_j = −2dρ₀ f_v·n̂ (eqs. 6, 16).
             for e in entries.iter_mut() {
                 e.1 = -e.1;
             }
             entries.push((me, 1.0));
-            (entries, jump)
+            (entries, jump(rho))
         })
         .collect()
 }

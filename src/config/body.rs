@@ -61,6 +61,7 @@ pub fn body(
         }
     }
     Ok(model::Body {
+        coupling: raw.coupling.unwrap_or_default(),
         density,
         velocity,
         angular_velocity,

@@ -94,9 +94,22 @@ pub struct Region {
     pub mesh: Option<MeshGeometry>,
 }
 
-/// A box or mesh moved by the fluid as a force-based Newton–Euler rigid body (issue 6).
+/// How the fluid moves a body (issue 6; DESIGN §2, coupling).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BodyCoupling {
+    /// A Newton–Euler body driven by the fluid's force on its shell of wall particles.
+    #[default]
+    Force,
+    /// The paper's passively moving solid (§5.1, Koshizuka): the solid filled with particles
+    /// solved as fluid of its density, then made rigid (eqs. 17–19).
+    Pms,
+}
+
+/// A box or mesh moved by the fluid as a rigid body (issue 6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Body {
+    pub coupling: BodyCoupling,
     /// kg/m³; the mass and inertia follow from the solid's volume (2D: its section, per metre).
     pub density: f64,
     /// Initial velocity of the centre of mass [m/s].

@@ -1,7 +1,7 @@
 //! The file schema as serde structs, close to the YAML. Numbers are [`Num`] so that a wrong
 //! type is reported by the validator together with the expected range and unit.
 
-use super::model::{BoundaryKind, FreeSurfaceRule, GaugeKind, StageName, Turbulence};
+use super::model::{BodyCoupling, BoundaryKind, FreeSurfaceRule, GaugeKind, StageName, Turbulence};
 use crate::kernel::KernelKind;
 use serde::de::{self, Deserializer, Visitor};
 use serde::Deserialize;
@@ -135,6 +135,7 @@ pub struct Wall {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Body {
+    pub coupling: Option<BodyCoupling>,
     pub density: Option<Num>,
     pub velocity: Option<Vector>,
     pub angular_velocity: Option<Vector>,

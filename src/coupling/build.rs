@@ -2,15 +2,23 @@
 //! and inertia of its solid, its initial velocity, and its supports (support points are given
 //! as world points at the start and kept as body-frame offsets from the centre of mass).
 
-use super::mass::{body_mass, outline};
+use super::mass::{body_mass, outline, BodyMass};
 use crate::config::model::{Body, BodySupportKind, Solid};
 use crate::rigid::{Plane, RigidBody, RigidSystem, Support};
 use crate::Vector;
 use nalgebra::Vector3;
 
 pub fn rigid_system<const D: usize>(solid: &Solid, body: &Body) -> RigidSystem<D> {
+    rigid_system_with(solid, body, body_mass::<D>(solid, body.density))
+}
+
+/// [`rigid_system`] with the mass properties `m` (a PMS body's come from its particles).
+pub fn rigid_system_with<const D: usize>(
+    solid: &Solid,
+    body: &Body,
+    m: BodyMass<D>,
+) -> RigidSystem<D> {
     let v = |c: &[f64]| Vector::<D>::from_iterator(c.iter().copied());
-    let m = body_mass::<D>(solid, body.density);
     let x0 = m.centre;
     let mut rigid = RigidBody::new(m.mass, m.inertia, x0);
     rigid.velocity = v(&body.velocity);

@@ -16,18 +16,20 @@
 mod build;
 mod face;
 mod mass;
+mod pms;
 mod relax;
 mod surface;
 
 pub use build::rigid_system;
 pub use mass::{body_mass, outline, BodyMass};
+pub use pms::{particle_mass_properties, project};
 pub use relax::Relaxation;
 pub use surface::{body_surface, placed};
 
-use crate::config::model::Case;
+use crate::config::model::{BodyCoupling, Case};
 use crate::geometry::stl::RawMesh;
 use crate::isph::WallForce;
-use crate::particles::WallSet;
+use crate::particles::{FluidSet, WallSet};
 use crate::rigid::{Placement, RigidSystem, Wrench};
 use crate::Vector;
 
@@ -42,17 +44,21 @@ pub(crate) struct Link<const D: usize> {
     pub(crate) normal: Vec<Vector<D>>,
     pub(crate) marker: Vec<Vector<D>>,
     pub(crate) tangent: Vec<Vector<D>>,
-    /// The solid's surface in the body frame (for `<body>.pvd`).
-    pub(crate) surface: RawMesh,
     /// Where the pressure load is integrated (face.rs).
     pub(crate) faces: Vec<face::FaceSample<D>>,
 }
 
 /// The moving bodies of a case; the rigid states themselves live in `State::bodies` (they are
 /// saved in checkpoints), this holds what set-up fixed.
+///
+/// The bodies are ordered force-coupled first, then PMS (pms.rs), each group in the case's
+/// order ([`body_order`]); `State::bodies` and the loads follow that order.
 #[derive(Debug, Clone)]
 pub struct Coupling<const D: usize> {
     pub(crate) links: Vec<Link<D>>,
+    pub(crate) pms: Vec<pms::PmsLink<D>>,
+    /// Every body's surface in its body frame (for `<body>.pvd`), in the bodies' order.
+    pub(crate) surfaces: Vec<RawMesh>,
     pub(crate) gravity: Vector<D>,
     /// The fluid's position-update θ, which the bodies' poses follow too
     /// ([`RigidSystem::step_drifting`]).
@@ -60,13 +66,30 @@ pub struct Coupling<const D: usize> {
 }
 
 impl<const D: usize> Coupling<D> {
-    /// The case's bodies at their initial pose, and the coupling that moves their walls.
-    pub fn new(case: &Case, walls: &mut WallSet<D>) -> (Self, Vec<RigidSystem<D>>) {
+    /// The case's bodies at their initial pose, and the coupling that moves their walls; a
+    /// PMS body's particles move from `walls` into `fluid`.
+    pub fn new(
+        case: &Case,
+        walls: &mut WallSet<D>,
+        fluid: &mut FluidSet<D>,
+    ) -> (Self, Vec<RigidSystem<D>>) {
         let mut links = Vec::new();
         let radius = crate::isph::Params::<D>::from_case(case).radius;
         let mut systems = Vec::new();
-        for (solid, body) in case.bodies.iter().enumerate() {
-            let Some(body) = body else { continue };
+        let (force, passive) = body_order(case);
+        // PMS particles leave the walls first, so that the force links' indices are final.
+        let mut pms = Vec::new();
+        let mut pms_systems = Vec::new();
+        for (tag, solid) in passive.into_iter().enumerate() {
+            let (link, system) = pms::PmsLink::take(case, solid as u16, tag as u16, walls, fluid);
+            pms.push(link);
+            pms_systems.push(system);
+        }
+        let mut surfaces = Vec::new();
+        for solid in force {
+            let body = case.bodies[solid]
+                .as_ref()
+                .expect("body_order lists bodies");
             let system = rigid_system::<D>(&case.walls[solid], body);
             let x0 = system.body.position;
             let particles: Vec<usize> = (0..walls.len())
@@ -82,19 +105,30 @@ impl<const D: usize> Coupling<D> {
                     case.resolution.d0,
                     radius,
                 ),
-                surface: body_surface(&case.walls[solid], &x0, case.resolution.d0),
                 pos: particles.iter().map(|&k| walls.pos[k] - x0).collect(),
                 normal: particles.iter().map(|&k| walls.normal[k]).collect(),
                 marker: particles.iter().map(|&k| walls.marker[k] - x0).collect(),
                 tangent: particles.iter().map(|&k| walls.tangent[k]).collect(),
                 particles,
             });
+            surfaces.push(body_surface(&case.walls[solid], &x0, case.resolution.d0));
             systems.push(system);
         }
+        for (link, system) in pms.iter().zip(&pms_systems) {
+            let x0 = system.body.position;
+            surfaces.push(body_surface(
+                &case.walls[link.solid as usize],
+                &x0,
+                case.resolution.d0,
+            ));
+        }
+        systems.extend(pms_systems);
         let mut gravity = Vector::<D>::zeros();
         gravity[D - 1] = -case.fluid.gravity;
         let coupling = Coupling {
             links,
+            pms,
+            surfaces,
             gravity,
             theta: case.simulate.position_theta,
         };
@@ -104,8 +138,14 @@ impl<const D: usize> Coupling<D> {
         (coupling, systems)
     }
 
-    pub fn is_empty(&self) -> bool {
+    /// Whether the case has no force-coupled body (the pressure solve's sub-iterations).
+    pub fn has_no_force_bodies(&self) -> bool {
         self.links.is_empty()
+    }
+
+    /// The number of force-coupled bodies: the first ones of `State::bodies`.
+    pub fn force_bodies(&self) -> usize {
+        self.links.len()
     }
 
     /// (solid, centre of mass) of every body: where `isph::step` evaluates the loads.
@@ -136,16 +176,19 @@ impl<const D: usize> Coupling<D> {
 
     /// Each body's surface at its current pose, with its solid index.
     pub fn surfaces(&self, systems: &[RigidSystem<D>]) -> Vec<(u16, RawMesh)> {
-        self.links
-            .iter()
+        self.solids()
+            .zip(&self.surfaces)
             .zip(systems)
-            .map(|(l, s)| (l.solid, placed(&l.surface, &Placement::of(&s.body))))
+            .map(|((solid, surface), s)| (solid, placed(surface, &Placement::of(&s.body))))
             .collect()
     }
 
     /// The solid index of each body, in order.
     pub fn solids(&self) -> impl Iterator<Item = u16> + '_ {
-        self.links.iter().map(|l| l.solid)
+        self.links
+            .iter()
+            .map(|l| l.solid)
+            .chain(self.pms.iter().map(|p| p.solid))
     }
 
     /// Advances every body by `dt` under the fluid's `loads` (moments about its centre of
@@ -162,6 +205,40 @@ impl<const D: usize> Coupling<D> {
             place(link, system, walls, Some(dt));
         }
     }
+
+    /// Makes every PMS body's particles rigid after a fluid step (pms.rs) and moves the body;
+    /// returns the fluid's loads on them, in order.
+    pub fn advance_pms(
+        &self,
+        systems: &mut [RigidSystem<D>],
+        fluid: &mut FluidSet<D>,
+        pressure_accel: &[Vector<D>],
+        dt: f64,
+    ) -> Vec<WallForce<D>> {
+        let first = self.links.len();
+        self.pms
+            .iter()
+            .zip(systems[first..].iter_mut())
+            .map(|(link, s)| link.advance(s, fluid, pressure_accel, &self.gravity, dt, self.theta))
+            .collect()
+    }
+}
+
+/// The solid indices of the case's bodies: (force-coupled, PMS), each in the case's order.
+pub fn body_order(case: &Case) -> (Vec<usize>, Vec<usize>) {
+    let bodies = || {
+        case.bodies
+            .iter()
+            .enumerate()
+            .filter_map(|(k, b)| Some((k, b.as_ref()?)))
+    };
+    let of = |c: BodyCoupling| {
+        bodies()
+            .filter(|(_, b)| b.coupling == c)
+            .map(|(k, _)| k)
+            .collect()
+    };
+    (of(BodyCoupling::Force), of(BodyCoupling::Pms))
 }
 
 /// Puts a body's wall particles, normals and markers at its pose, with its point velocities;

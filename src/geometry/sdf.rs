@@ -5,7 +5,7 @@
 //! Meshes answer the same question through [`MeshSolid`] (3D) and [`Section`] (2D).
 
 use super::{MeshSolid, Section};
-use crate::config::model::{MeshGeometry, Solid};
+use crate::config::model::{Body, BodyCoupling, MeshGeometry, Solid};
 use crate::particles::NO_SIDE;
 use crate::Vector;
 use std::sync::Arc;
@@ -150,12 +150,20 @@ pub struct Solids<const D: usize> {
 }
 
 impl<const D: usize> Solids<D> {
-    pub fn from_config(walls: &[Solid]) -> Self {
+    /// The case's walls; a mesh with `fill` and every PMS body are filled.
+    pub fn from_config(walls: &[Solid], bodies: &[Option<Body>]) -> Self {
+        let pms = |k: usize| {
+            bodies
+                .get(k)
+                .and_then(Option::as_ref)
+                .is_some_and(|b| b.coupling == BodyCoupling::Pms)
+        };
         Solids {
             shapes: walls.iter().map(Shape::from_config).collect(),
             filled: walls
                 .iter()
-                .map(|w| matches!(w, Solid::Mesh(m) if m.fill))
+                .enumerate()
+                .map(|(k, w)| matches!(w, Solid::Mesh(m) if m.fill) || pms(k))
                 .collect(),
         }
     }

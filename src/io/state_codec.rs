@@ -57,6 +57,7 @@ fn encode_fluid<const D: usize>(w: &mut Writer, f: &FluidSet<D>) {
         p,
         rho,
         free_surface,
+        body,
     } = f;
     w.seq(id, |w, x| w.u32(*x));
     vectors(w, pos);
@@ -64,6 +65,7 @@ fn encode_fluid<const D: usize>(w: &mut Writer, f: &FluidSet<D>) {
     reals(w, p);
     reals(w, rho);
     flags(w, free_surface);
+    w.seq(body, |w, x| w.u32(*x as u32));
 }
 
 fn decode_fluid<const D: usize>(r: &mut Reader) -> Read<FluidSet<D>> {
@@ -74,6 +76,10 @@ fn decode_fluid<const D: usize>(r: &mut Reader) -> Read<FluidSet<D>> {
         p: read_reals(r, "fluid pressures")?,
         rho: read_reals(r, "fluid densities")?,
         free_surface: read_flags(r, "free-surface flags")?,
+        body: r.seq(4, "fluid body tags", |r| {
+            let b = r.u32("fluid body tag")?;
+            u16::try_from(b).map_err(|_| format!("fluid body tag {b} exceeds {}", u16::MAX))
+        })?,
     };
     let n = f.id.len();
     let lens = [
@@ -82,6 +88,7 @@ fn decode_fluid<const D: usize>(r: &mut Reader) -> Read<FluidSet<D>> {
         f.p.len(),
         f.rho.len(),
         f.free_surface.len(),
+        f.body.len(),
     ];
     same_length("fluid", n, &lens)?;
     Ok(f)
@@ -197,6 +204,7 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
         nu_t,
         bodies,
         flow,
+        pressure_accel: _,
     } = s;
     encode_fluid(w, fluid);
     encode_walls(w, walls);
@@ -243,6 +251,7 @@ pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
         // A body takes at least its mass, inertia, pose, momenta and solver settings.
         bodies: r.seq(8 * 20, "rigid bodies", decode_rigid)?,
         flow: decode_flow(r)?,
+        pressure_accel: Vec::new(),
     };
     same_length("fluid", s.fluid.len(), &[s.nu_t.len()])?;
     if let Some(&top) = s.fluid.id.iter().max() {
@@ -322,6 +331,7 @@ mod tests {
             walls.push(-x, Vector::<2>::new(0.0, 1.0), 0.01 * i as f64, i as u16);
             fluid.p[i] = (i as f64).sqrt();
             fluid.free_surface[i] = i % 2 == 0;
+            fluid.body[i] = if i == 4 { 0 } else { crate::particles::WATER };
             walls.p[i] = -(i as f64) / 7.0;
             walls.dry[i] = i == 3;
             walls.f_marker[i] = x * 9.81;
@@ -347,6 +357,7 @@ mod tests {
                 deleted: 7,
                 next_id: 5,
             },
+            pressure_accel: Vec::new(),
         }
     }
 
@@ -369,7 +380,7 @@ mod tests {
         );
         assert_eq!(
             pin,
-            (6, 1922, 0xa08d_b902_8d48_b8fa),
+            (7, 1950, 0x50e7_f6cb_fc9c_3ee1),
             "layout changed: bump FORMAT_VERSION and update this pin"
         );
     }

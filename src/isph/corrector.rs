@@ -1,4 +1,5 @@
-//! Step 4 (DESIGN §2): u^{n+1} = u* − Δt/ρ₀ ∇p^{n+1}, with the pressure gradient over fluid
+//! Step 4 (DESIGN §2): u^{n+1} = u* − Δt/ρ₀ ∇p^{n+1} (1/ρ_s for a PMS body's particles, paper
+//! §5.1), with the pressure gradient over fluid
 //! and wet wall neighbours (dry walls are air, like the space above a free surface) in the
 //! symmetric, difference or kernel-corrected difference form.
 
@@ -7,7 +8,7 @@ use crate::particles::WallSet;
 use crate::{Matrix, Vector};
 use rayon::prelude::*;
 
-/// ∇p_i/ρ₀ for every fluid particle; `p` holds fluid then wall pressures.
+/// ∇p_i/ρ_i for every fluid particle (ρ₀ for water); `p` holds fluid then wall pressures.
 pub fn pressure_accel<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
@@ -40,7 +41,7 @@ pub fn pressure_accel<const D: usize>(
             } else {
                 Matrix::<D>::identity()
             };
-            l * g / par.rho0
+            l * g / nb.rho(par, i)
         })
         .collect()
 }

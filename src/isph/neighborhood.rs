@@ -8,7 +8,7 @@ use super::side_rule::SideRule;
 use super::Params;
 use crate::config::model::BoundaryKind;
 use crate::neighbors::{self, NeighborList};
-use crate::particles::{FluidSet, WallSet};
+use crate::particles::{FluidSet, WallSet, WATER};
 use crate::Vector;
 
 pub struct Neighborhood<const D: usize> {
@@ -18,6 +18,11 @@ pub struct Neighborhood<const D: usize> {
     pub fluid: NeighborList,
     /// Neighbours of each wall particle's probe point.
     pub walls: NeighborList,
+    /// The material density of each fluid particle (ρ₀, or a PMS body's ρ_s); empty when
+    /// every particle is water.
+    pub density: Vec<f64>,
+    /// Whether each fluid particle belongs to a PMS body; empty when none does.
+    pub in_body: Vec<bool>,
 }
 
 impl<const D: usize> Neighborhood<D> {
@@ -58,11 +63,44 @@ impl<const D: usize> Neighborhood<D> {
             all_pos,
             fluid: fl,
             walls: wl,
+            density: Vec::new(),
+            in_body: Vec::new(),
         }
     }
 
     pub fn for_fluid(par: &Params<D>, fluid: &FluidSet<D>, walls: &WallSet<D>) -> Self {
-        Self::build(par, &fluid.pos, walls)
+        let mut nb = Self::build(par, &fluid.pos, walls);
+        if fluid.has_bodies() {
+            nb.density = fluid
+                .body
+                .iter()
+                .map(|&b| match b {
+                    WATER => par.rho0,
+                    b => par.pms_density[b as usize],
+                })
+                .collect();
+            nb.in_body = fluid.body.iter().map(|&b| b != WATER).collect();
+        }
+        nb
+    }
+
+    /// Whether fluid particle i belongs to a PMS body.
+    pub fn is_body(&self, i: usize) -> bool {
+        self.in_body.get(i).copied().unwrap_or(false)
+    }
+
+    /// The material density of particle j (fluid or wall: walls are read as water).
+    pub fn rho(&self, par: &Params<D>, j: usize) -> f64 {
+        self.density.get(j).copied().unwrap_or(par.rho0)
+    }
+
+    /// ρ₀ · 2/(ρ_i + ρ_j): the factor of the variable-density PPE ρ₀∇·(∇p/ρ) on pair i, j
+    /// over the constant-density one (1 between water particles).
+    pub fn pair_factor(&self, par: &Params<D>, i: usize, j: usize) -> f64 {
+        if self.density.is_empty() {
+            return 1.0;
+        }
+        2.0 * par.rho0 / (self.rho(par, i) + self.rho(par, j))
     }
 
     pub fn is_wall(&self, j: usize) -> bool {

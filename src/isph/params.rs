@@ -1,7 +1,8 @@
 //! The constant parameters of a run, resolved once from the case (DESIGN §2 defaults).
 
 use crate::config::model::{
-    BlowUp, BoundaryKind, Case, FreeSurface, Relaxation, Shifting, Solver, TimeStep, Turbulence,
+    BlowUp, BodyCoupling, BoundaryKind, Case, FreeSurface, Relaxation, Shifting, Solver, TimeStep,
+    Turbulence,
 };
 use crate::kernel::Kernel;
 use crate::neighbors::Periodicity;
@@ -67,6 +68,8 @@ pub struct Params<const D: usize> {
     pub inflow: Option<crate::scenario::inflow::Buffer<D>>,
     /// x of the outflow plane (`outflow:`), if the case has one.
     pub outflow: Option<f64>,
+    /// ρ_s of each PMS body, by its `FluidSet::body` tag (coupling::pms).
+    pub pms_density: Vec<f64>,
 }
 
 /// Σ_lattice W(|x_k|) over a full lattice of spacing d0 around a lattice point.
@@ -152,6 +155,13 @@ impl<const D: usize> Params<D> {
                 -accel[D - 1],
             ),
             outflow: case.outflow.map(|o| o.x),
+            pms_density: case
+                .bodies
+                .iter()
+                .flatten()
+                .filter(|b| b.coupling == BodyCoupling::Pms)
+                .map(|b| b.density)
+                .collect(),
         };
         par.face_flux = super::forces::lattice_face_flux(&par);
         par

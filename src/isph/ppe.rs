@@ -6,6 +6,11 @@
 //! pressures as unknowns with their boundary rows (implicit Neumann condition, eq. 16), and
 //! hydrostatic Dirichlet rows at the upstream end of the inflow buffer (scenario::inflow).
 //! Unknown k is fluid k for k < n_fluid and wall k − n_fluid after.
+//!
+//! With PMS bodies (coupling::pms) the equation is the variable-density form
+//! ρ₀∇·(∇p/ρ) = ρ₀/Δt ∇·u* − …, its pairs weighted by 2ρ₀/(ρ_i + ρ_j) (Cummins & Rudman 1999,
+//! the inter-particle average of 1/ρ), so that a body's density is not read as compression;
+//! the consistency term takes the particle's own ρ_i, and a body's dry face has p = 0.
 
 use super::{Neighborhood, Params};
 use crate::boundary::{self, Row};
@@ -50,10 +55,16 @@ pub fn assemble<const D: usize>(
                 return (vec![(i as u32, 1.0)], p);
             }
             if surface[i] {
-                return (
-                    vec![(i as u32, 1.0)],
-                    surface_pressure(par, nb, walls, grad_est, i),
-                );
+                // A PMS body's dry face is in the air: p = 0 there. The water's rule below
+                // assumes the particle is held by what lies under it (exact for water at rest);
+                // a body's top in the air took ρ_s g d₀/2, a spurious downward load (3.6 kN/m
+                // on the real girder on its bearings, 5 % of a floating box's weight).
+                let p = if nb.is_body(i) {
+                    0.0
+                } else {
+                    surface_pressure(par, nb, walls, grad_est, i)
+                };
+                return (vec![(i as u32, 1.0)], p);
             }
             let xi = nb.all_pos[i];
             let mut entries = Vec::with_capacity(nb.fluid.of(i).len());
@@ -68,7 +79,8 @@ pub fn assemble<const D: usize>(
                 }
                 let rij = par.periodic.displacement(&xi, &nb.all_pos[ju]);
                 let r = rij.norm();
-                let c = 2.0 * par.volume * par.kernel.laplacian_weight(r);
+                let c =
+                    2.0 * par.volume * par.kernel.laplacian_weight(r) * nb.pair_factor(par, i, ju);
                 if c == 0.0 {
                     continue;
                 }
@@ -89,7 +101,7 @@ pub fn assemble<const D: usize>(
             // Σ_j 2V (p_i − p_j) F_ij = ∇²p − ∇p·Σ_j 2V x_ji F_ij + O(h); the first-moment term
             // is removed with an explicit estimate of ∇p/ρ₀ (Schwaiger 2008's correction), so
             // that a linear pressure field solves the discrete equation exactly.
-            let consistency = par.rho0 * grad_est[i].dot(&first_moment);
+            let consistency = nb.rho(par, i) * grad_est[i].dot(&first_moment);
             let relaxation =
                 -alpha * par.rho0 * super::density::relaxed_error(par, rho[i]) / (dt * dt);
             let source = par.rho0 / dt * div + relaxation - consistency;

@@ -21,4 +21,7 @@ pub struct State<const D: usize> {
     pub bodies: Vec<RigidSystem<D>>,
     /// The open boundaries' counters (scenario::flow).
     pub flow: Flow,
+    /// ∇p/ρ of each fluid particle in the last step, in the fluid set's order at its end
+    /// (the pressure part of a PMS body's load, coupling::pms); not kept in checkpoints.
+    pub pressure_accel: Vec<crate::Vector<D>>,
 }

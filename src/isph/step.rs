@@ -213,6 +213,7 @@ pub fn step<const D: usize>(
         }
     }
     let mut u_new = u_new;
+    st.pressure_accel = grad;
     let wall_contacts = contact::apply(par, &nb, &st.walls, &mut pos_new, &mut u_new);
     if let Some(buffer) = &par.inflow {
         buffer.carry(&st.fluid.pos, dt, &mut pos_new, &mut u_new);

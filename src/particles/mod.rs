@@ -15,7 +15,13 @@ pub struct FluidSet<const D: usize> {
     pub p: Vec<f64>,
     pub rho: Vec<f64>,
     pub free_surface: Vec<bool>,
+    /// The PMS body (coupling::pms) a particle belongs to, by its index among the case's PMS
+    /// bodies, or [`WATER`]: a body's particles are solved as fluid of its density.
+    pub body: Vec<u16>,
 }
+
+/// The `body` tag of water particles.
+pub const WATER: u16 = u16::MAX;
 
 impl<const D: usize> FluidSet<D> {
     pub fn len(&self) -> usize {
@@ -38,6 +44,12 @@ impl<const D: usize> FluidSet<D> {
         self.p.push(p);
         self.rho.push(rho);
         self.free_surface.push(false);
+        self.body.push(WATER);
+    }
+
+    /// Whether any particle belongs to a PMS body.
+    pub fn has_bodies(&self) -> bool {
+        self.body.iter().any(|&b| b != WATER)
     }
 
     /// Keep the particles whose `keep` is true, in order (the outflow's deletion).
@@ -48,6 +60,7 @@ impl<const D: usize> FluidSet<D> {
         retain(&mut self.p, keep);
         retain(&mut self.rho, keep);
         retain(&mut self.free_surface, keep);
+        retain(&mut self.body, keep);
     }
 
     /// Largest particle speed (0 for an empty set).
@@ -66,19 +79,30 @@ impl<const D: usize> FluidSet<D> {
         apply(&mut self.p, perm);
         apply(&mut self.rho, perm);
         apply(&mut self.free_surface, perm);
+        apply(&mut self.body, perm);
     }
 
-    /// The output fields of a frame (DESIGN §6).
+    /// The output fields of a frame (DESIGN §6); `body` (the PMS body's index, −1 for water)
+    /// only where a case has PMS bodies.
     pub fn point_cloud(&self) -> PointCloud {
+        let mut fields = vec![
+            Field::vector("velocity", &self.vel),
+            Field::scalar("pressure", &self.p),
+            Field::scalar("density", &self.rho),
+            Field::flag("free_surface", &self.free_surface),
+            Field::ids("id", &self.id),
+        ];
+        if self.has_bodies() {
+            let tag: Vec<f64> = self
+                .body
+                .iter()
+                .map(|&b| if b == WATER { -1.0 } else { f64::from(b) })
+                .collect();
+            fields.push(Field::scalar("body", &tag));
+        }
         PointCloud {
             points: self.pos.iter().map(to_xyz).collect(),
-            fields: vec![
-                Field::vector("velocity", &self.vel),
-                Field::scalar("pressure", &self.p),
-                Field::scalar("density", &self.rho),
-                Field::flag("free_surface", &self.free_surface),
-                Field::ids("id", &self.id),
-            ],
+            fields,
         }
     }
 }
@@ -181,6 +205,43 @@ impl<const D: usize> WallSet<D> {
         self.vel_div.push(Vector::<D>::zeros());
         self.p.push(0.0);
         self.dry.push(true);
+    }
+
+    /// Keep the wall particles whose `keep` is true, in order (a PMS body's particles leave
+    /// the walls for the fluid set, coupling::pms).
+    pub fn retain(&mut self, keep: &[bool]) {
+        let WallSet {
+            pos,
+            normal,
+            dist,
+            marker,
+            wall_vel,
+            wall_acc,
+            vel_visc,
+            vel_div,
+            p,
+            dry,
+            solid,
+            f_marker,
+            side,
+            ghost,
+            tangent,
+            reach,
+            far,
+        } = self;
+        for v in [
+            pos, normal, marker, wall_vel, wall_acc, vel_visc, vel_div, f_marker, tangent,
+        ] {
+            retain(v, keep);
+        }
+        for v in [dist, p, far] {
+            retain(v, keep);
+        }
+        retain(dry, keep);
+        retain(ghost, keep);
+        retain(solid, keep);
+        retain(side, keep);
+        retain(reach, keep);
     }
 
     /// Makes wall particle w a ghost (voxelize::ghost) with its face's tangent, extent and

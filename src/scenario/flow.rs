@@ -8,7 +8,7 @@
 //! particle counts times that volume.
 
 use crate::isph::{Params, State};
-use crate::particles::retain;
+use crate::particles::{retain, WATER};
 
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Flow {
@@ -51,7 +51,7 @@ pub fn exchange<const D: usize>(par: &Params<D>, st: &mut State<D>, dt: f64) {
         }
     }
     if let Some(plane) = par.outflow {
-        let keep = super::outflow::keep(&st.fluid.pos, plane);
+        let keep = super::outflow::keep(&st.fluid.pos, &st.fluid.body, plane);
         let before = st.fluid.len();
         st.fluid.retain(&keep);
         retain(&mut st.nu_t, &keep);
@@ -59,12 +59,12 @@ pub fn exchange<const D: usize>(par: &Params<D>, st: &mut State<D>, dt: f64) {
     }
 }
 
-/// The row of flow.csv at the state's time: t, fluid, created, deleted, volume_in, volume_out,
+/// The row of flow.csv at the state's time (water only, not PMS bodies): t, fluid, created, deleted, volume_in, volume_out,
 /// stored_volume.
 pub fn row<const D: usize>(par: &Params<D>, st: &State<D>) -> Vec<f64> {
     let v = particle_volume(par);
     let f = &st.flow;
-    let n = st.fluid.len() as f64;
+    let n = st.fluid.body.iter().filter(|&&b| b == WATER).count() as f64;
     vec![
         st.time,
         n,

@@ -62,7 +62,7 @@ pub fn build<const D: usize>(
     let d0 = case.resolution.d0;
     let lattice = lattice::<D>(case);
     let origin = lattice.origin;
-    let solids = Solids::<D>::from_config(&case.walls);
+    let solids = Solids::<D>::from_config(&case.walls, &case.bodies);
     let (dlo, dhi) = (v(&case.domain.min), v(&case.domain.max));
     for &a in &case.domain.periodic {
         let cells = (dhi[a] - dlo[a]) / d0;

@@ -6,7 +6,7 @@
 //! a `ground`) and `b_s_holds` (1 while it carries load, 0 when free or broken).
 
 use crate::config::model::{BodySupportKind, Case};
-use crate::coupling::outline;
+use crate::coupling::{body_order, outline};
 use crate::simulation::Simulation;
 
 fn axes(dim: usize) -> &'static [&'static str] {
@@ -17,17 +17,18 @@ fn axes(dim: usize) -> &'static [&'static str] {
     }
 }
 
-/// Per moving body of the case: its name and, per support, (name, how many rigid supports it
+/// Per moving body of the case, in the order of `State::bodies` (coupling::body_order): its name and, per support, (name, how many rigid supports it
 /// made: the outline's vertices for a `ground`, else 1). Empty without moving bodies.
 pub type BodyLayout = Vec<(String, Vec<(String, usize)>)>;
 
 /// The layout of bodies.csv, made once per run (`Outputs::new`).
 pub fn body_layout(case: &Case) -> BodyLayout {
-    case.bodies
-        .iter()
-        .enumerate()
-        .filter_map(|(i, b)| {
-            let b = b.as_ref()?;
+    let (force, pms) = body_order(case);
+    force
+        .into_iter()
+        .chain(pms)
+        .map(|i| {
+            let b = case.bodies[i].as_ref().expect("body_order lists bodies");
             let supports = b
                 .supports
                 .iter()
@@ -42,7 +43,7 @@ pub fn body_layout(case: &Case) -> BodyLayout {
                     (s.name.clone(), count)
                 })
                 .collect();
-            Some((case.wall_names[i].clone(), supports))
+            (case.wall_names[i].clone(), supports)
         })
         .collect()
 }
