@@ -39,6 +39,10 @@ impl<const D: usize> SurfaceIntegral<D> {
                 let with_walls = samples
                     .into_iter()
                     .map(|sample| {
+                        // neighbors_into appends: without the clear every sample kept the walls
+                        // of all the samples before it (the same walls again where they
+                        // overlap), and `check` of the 3D real girder needed over 23 GB.
+                        found.clear();
                         grid.neighbors_into(&sample.x, &mut found);
                         let near = found
                             .iter()
