@@ -35,11 +35,15 @@ impl<const D: usize> Simulation<D> {
     pub fn new(case: &Case) -> Result<Self, SetupError> {
         let par = Params::<D>::from_case(case);
         let (fluid, walls, setup) = scenario::build::<D>(case, par.radius)?;
-        Ok(Self::start(case, par, fluid, walls, setup))
+        Self::start(case, par, fluid, walls, setup)
     }
 
     /// Start from particle sets built before (the voxelize stage's particle file).
-    pub fn from_sets(case: &Case, fluid: FluidSet<D>, walls: WallSet<D>) -> Self {
+    pub fn from_sets(
+        case: &Case,
+        fluid: FluidSet<D>,
+        walls: WallSet<D>,
+    ) -> Result<Self, SetupError> {
         let setup = SetupReport {
             fluid: fluid.len(),
             walls: walls.len(),
@@ -55,9 +59,13 @@ impl<const D: usize> Simulation<D> {
         mut fluid: FluidSet<D>,
         walls: WallSet<D>,
         setup: SetupReport,
-    ) -> Self {
+    ) -> Result<Self, SetupError> {
         let mut walls = walls;
-        let (coupling, bodies) = Coupling::new(case, &mut walls, &mut fluid);
+        let (coupling, bodies) =
+            Coupling::new(case, &mut walls, &mut fluid).map_err(|message| SetupError {
+                file: case.path.display().to_string(),
+                message,
+            })?;
         let order = neighbors::cell_order(&fluid.pos, par.radius);
         fluid.permute(&order);
         let u0 = fluid.max_speed();
@@ -80,7 +88,7 @@ impl<const D: usize> Simulation<D> {
             pressure_accel: Vec::new(),
         };
         let solids = Solids::from_config(&case.walls, &case.bodies);
-        Simulation {
+        Ok(Simulation {
             surface: SurfaceIntegral::new(&par, &solids, &state.walls),
             centres: case.walls.iter().map(crate::forces::centre).collect(),
             loads: Vec::new(),
@@ -89,7 +97,7 @@ impl<const D: usize> Simulation<D> {
             state,
             setup,
             solids,
-        }
+        })
     }
 
     pub fn step(&mut self) -> Result<StepReport, BlowUpError> {

@@ -136,6 +136,30 @@ fn check_frames(dir: &Path, n: Option<usize>, dim: usize) -> Vec<(f64, String)> 
 
 // 1. Bad input: exit code 2 and one line naming the file and the key/line.
 
+/// A PMS body is its particles: one too small for the lattice to put two inside is a set-up
+/// error that names the wall and what to change (no panic, no output folder).
+#[test]
+fn pms_body_without_particles() {
+    let dir = temp_dir("cli-pms-empty");
+    copy_case("qiu_falling_2d.yaml", &dir);
+    let args = [
+        "-q",
+        "simulate",
+        "qiu_falling_2d.yaml",
+        "--set",
+        "resolution.d0=0.05",
+    ];
+    let msg = fails(&washout(&dir, &args), 2);
+    assert!(
+        msg.starts_with(
+            "error: qiu_falling_2d.yaml: walls[1] (solid): a PMS body is its particles"
+        ),
+        "{msg}"
+    );
+    assert!(msg.contains("reduce resolution.d0"), "{msg}");
+    assert!(!dir.join("outputs/qiu_falling_2d").exists());
+}
+
 #[test]
 fn malformed_yaml() {
     let dir = temp_dir("cli-malformed");

@@ -67,12 +67,13 @@ pub struct Coupling<const D: usize> {
 
 impl<const D: usize> Coupling<D> {
     /// The case's bodies at their initial pose, and the coupling that moves their walls; a
-    /// PMS body's particles move from `walls` into `fluid`.
+    /// PMS body's particles move from `walls` into `fluid`. An error for a PMS body with no
+    /// particle.
     pub fn new(
         case: &Case,
         walls: &mut WallSet<D>,
         fluid: &mut FluidSet<D>,
-    ) -> (Self, Vec<RigidSystem<D>>) {
+    ) -> Result<(Self, Vec<RigidSystem<D>>), String> {
         let mut links = Vec::new();
         let radius = crate::isph::Params::<D>::from_case(case).radius;
         let mut systems = Vec::new();
@@ -81,7 +82,7 @@ impl<const D: usize> Coupling<D> {
         let mut pms = Vec::new();
         let mut pms_systems = Vec::new();
         for (tag, solid) in passive.into_iter().enumerate() {
-            let (link, system) = pms::PmsLink::take(case, solid as u16, tag as u16, walls, fluid);
+            let (link, system) = pms::PmsLink::take(case, solid as u16, tag as u16, walls, fluid)?;
             pms.push(link);
             pms_systems.push(system);
         }
@@ -135,7 +136,7 @@ impl<const D: usize> Coupling<D> {
         for (link, system) in coupling.links.iter().zip(&systems) {
             place(link, system, walls, None);
         }
-        (coupling, systems)
+        Ok((coupling, systems))
     }
 
     /// Whether the case has no force-coupled body (the pressure solve's sub-iterations).

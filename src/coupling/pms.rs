@@ -39,8 +39,9 @@ pub(crate) struct PmsLink<const D: usize> {
 }
 
 /// Mass, centroid and inertia about it of equal point masses m at `pos` (the body's own
-/// particles: the inertia eq. 18 needs).
-pub fn particle_mass_properties<const D: usize>(pos: &[Vector<D>], m: f64) -> BodyMass<D> {
+/// particles: the inertia eq. 18 needs); None when they cannot turn as a rigid body (fewer
+/// than two in 2D, all on one line in 3D: a principal moment is zero).
+pub fn particle_mass_properties<const D: usize>(pos: &[Vector<D>], m: f64) -> Option<BodyMass<D>> {
     let n = pos.len() as f64;
     let centre = pos.iter().fold(Vector::<D>::zeros(), |s, x| s + x) / n;
     let mut tensor = Matrix3::<f64>::zeros();
@@ -48,14 +49,20 @@ pub fn particle_mass_properties<const D: usize>(pos: &[Vector<D>], m: f64) -> Bo
         let r = lift(&(x - centre));
         tensor += (Matrix3::identity() * r.norm_squared() - r * r.transpose()) * m;
     }
-    BodyMass {
+    let positive = |i: f64| i > 0.0 && i.is_finite();
+    let inertia = match D {
+        2 => positive(tensor[(1, 1)]).then(|| Inertia::planar(tensor[(1, 1)])),
+        _ => nalgebra::SymmetricEigen::new(tensor)
+            .eigenvalues
+            .iter()
+            .all(|&i| positive(i))
+            .then(|| Inertia::from_tensor(&tensor)),
+    }?;
+    Some(BodyMass {
         mass: m * n,
         centre,
-        inertia: match D {
-            2 => Inertia::planar(tensor[(1, 1)]),
-            _ => Inertia::from_tensor(&tensor),
-        },
-    }
+        inertia,
+    })
 }
 
 /// Eqs. 17–19 for velocities `vel` at world offsets `r` from the centroid, with the world
@@ -87,7 +94,7 @@ impl<const D: usize> PmsLink<D> {
         tag: u16,
         walls: &mut WallSet<D>,
         fluid: &mut FluidSet<D>,
-    ) -> (Self, RigidSystem<D>) {
+    ) -> Result<(Self, RigidSystem<D>), String> {
         let body = case.bodies[solid as usize]
             .as_ref()
             .expect("a PMS link is made for a body");
@@ -96,9 +103,18 @@ impl<const D: usize> PmsLink<D> {
             .filter(|&k| !keep[k])
             .map(|k| walls.pos[k])
             .collect();
-        walls.retain(&keep);
         let particle_mass = body.density * case.resolution.d0.powi(D as i32);
-        let props = particle_mass_properties(&pos, particle_mass);
+        let props = particle_mass_properties(&pos, particle_mass).ok_or_else(|| {
+            format!(
+                "walls[{solid}] ({}): a PMS body is its particles, and {} lattice point(s) at \
+                 resolution.d0 = {} lie inside it, too few to make a rigid body: reduce \
+                 resolution.d0 or use coupling: force",
+                case.wall_names[solid as usize],
+                pos.len(),
+                case.resolution.d0
+            )
+        })?;
+        walls.retain(&keep);
         let centre = props.centre;
         let system = rigid_system_with(&case.walls[solid as usize], body, props);
         let first_id = fluid.id.iter().max().map_or(0, |m| m + 1);
@@ -121,7 +137,7 @@ impl<const D: usize> PmsLink<D> {
             offsets,
             particle_mass,
         };
-        (link, system)
+        Ok((link, system))
     }
 
     /// The body-frame offset of the particle with id `id`.
@@ -206,7 +222,7 @@ mod tests {
             let pos: Vec<Vector<D>> = (0..40)
                 .map(|k| Vector::<D>::from_fn(|a, _| ((k * (a + 3)) % 7) as f64 * 0.1 + a as f64))
                 .collect();
-            let props = particle_mass_properties(&pos, 2.5);
+            let props = particle_mass_properties(&pos, 2.5).unwrap();
             let body = crate::rigid::RigidBody::new(props.mass, props.inertia, props.centre);
             let r: Vec<Vector<D>> = pos.iter().map(|x| x - props.centre).collect();
             let vel: Vec<Vector<D>> = (0..40)

@@ -100,7 +100,7 @@ pub fn run<const D: usize>(case: &Case, dir: &Path, opt: &Options) -> anyhow::Re
     let start = Instant::now();
     interrupt::install();
     let mut sim = match opt.particles.sets::<D>()? {
-        Some((fluid, walls)) => Simulation::<D>::from_sets(case, fluid, walls),
+        Some((fluid, walls)) => Simulation::<D>::from_sets(case, fluid, walls)?,
         None => Simulation::<D>::new(case)?,
     };
     let walls = (
