@@ -5,7 +5,7 @@
 //! iterations, an inflow's particles). Checked against the runs of every case in VALIDATION.md
 //! ("Cost estimate").
 
-use crate::config::model::{BodySupportKind, Case};
+use crate::config::model::{BodyCoupling, BodySupportKind, Case};
 use crate::neighbors::CellGrid;
 use crate::simulation::Simulation;
 use crate::Vector;
@@ -20,7 +20,8 @@ const PER_ITERATION: f64 = 0.19;
 /// water (dam break: 14.5 / 24.8 / 46 at 35 / 71 / 141 across; bore: 11.9 / 20.9 at 39 / 71;
 /// surge: 37 a solve at 114).
 const ITERATIONS_PER_ACROSS: f64 = 0.35;
-/// A free body (held by no anchor or bearing: floating, or resting on a `ground`) needs the
+/// A free force-coupled body (held by no anchor or bearing: floating, or resting on a
+/// `ground`) needs the
 /// coupling's sub-iterations, more of them once it moves than at the start: its solve
 /// iterations a step grow by [`FREE_BODY_ITERATIONS`] over the timed ones and Δt falls by
 /// [`FREE_BODY_STEPS`]. Both measured on the floating and the sinking box (d₀ = 0.01, first
@@ -71,6 +72,25 @@ pub struct Estimate {
 /// at 79 (3D still tank and bore).
 fn bytes_per_particle(neighbors: f64) -> (f64, f64) {
     (200.0 + 140.0 * neighbors, 100.0 + 45.0 * neighbors)
+}
+
+/// The speed a PMS body reaches falling or rising in water from its centre's height above
+/// the water's lowest particle, at the reduced gravity g |ρ_s − ρ_w|/ρ_s: the water it
+/// displaces moves about as fast. Qiu's falling solid (0.13 m, 2120 kg/m³) reaches 1.2 m/s; its
+/// run's Δt fell to 0.6 of the one the water's free fall gave.
+fn pms_body_speed<const D: usize>(sim: &Simulation<D>, g: f64) -> f64 {
+    let f = &sim.state.fluid;
+    let z = D - 1;
+    let floor = f.pos.iter().map(|x| x[z]).fold(f64::INFINITY, f64::min);
+    let first = sim.coupling.force_bodies();
+    sim.state.bodies[first..]
+        .iter()
+        .zip(&sim.par.pms_density)
+        .map(|(s, &rho_s)| {
+            let reduced = g * (rho_s - sim.par.rho0).abs() / rho_s;
+            (2.0 * reduced * (s.body.position[z] - floor).max(0.0)).sqrt()
+        })
+        .fold(0.0, f64::max)
 }
 
 /// Height of the tallest lateral free face of the initial water: the vertical extent of the
@@ -158,18 +178,21 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
         _ => inflow_made,
     };
     let free_face = free_face_height(sim);
-    let speed = sim.state.fluid.max_speed().max(inflow) + (2.0 * g * free_face).sqrt();
+    let speed = (sim.state.fluid.max_speed().max(inflow) + (2.0 * g * free_face).sqrt())
+        .max(pms_body_speed(sim, g));
     let dt = par
         .time_step
         .fixed
         .unwrap_or_else(|| crate::isph::timestep_limit(par, speed, par.nu, g));
+    // A PMS body has no sub-iterations: its added mass is in the one projection.
     let free_body = case.bodies.iter().flatten().any(|b| {
-        !b.supports.iter().any(|s| {
-            matches!(
-                s.kind,
-                BodySupportKind::Anchor { .. } | BodySupportKind::Bearing { .. }
-            )
-        })
+        b.coupling == BodyCoupling::Force
+            && !b.supports.iter().any(|s| {
+                matches!(
+                    s.kind,
+                    BodySupportKind::Anchor { .. } | BodySupportKind::Bearing { .. }
+                )
+            })
     });
     let steps = (end_time / dt).ceil() * if free_body { FREE_BODY_STEPS } else { 1.0 };
     let nb = sim.neighborhood();
