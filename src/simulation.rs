@@ -105,7 +105,7 @@ impl<const D: usize> Simulation<D> {
             let order = neighbors::cell_order(&self.state.fluid.pos, self.par.radius);
             self.state.fluid.permute(&order);
         }
-        let (report, mut loads) = if self.coupling.has_no_force_bodies() {
+        let (report, mut loads) = if self.coupling.force_bodies() == 0 {
             isph::step(&self.par, &mut self.state, None)?
         } else {
             let forced = &self.state.bodies[..self.coupling.force_bodies()];

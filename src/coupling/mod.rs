@@ -139,11 +139,6 @@ impl<const D: usize> Coupling<D> {
         Ok((coupling, systems))
     }
 
-    /// Whether the case has no force-coupled body (the pressure solve's sub-iterations).
-    pub fn has_no_force_bodies(&self) -> bool {
-        self.links.is_empty()
-    }
-
     /// The number of force-coupled bodies: the first ones of `State::bodies`.
     pub fn force_bodies(&self) -> usize {
         self.links.len()

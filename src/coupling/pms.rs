@@ -152,21 +152,20 @@ impl<const D: usize> PmsLink<D> {
             .collect()
     }
 
-    /// T and L = Σ r × m v (eqs. 17–18) of the body's particles at velocities `vel` (one per
-    /// fluid particle), r their offsets at the body's pose.
+    /// T and L = Σ r × m v (eqs. 17–18) of the body's particles `members` at their velocities
+    /// in `fluid`, r their offsets at the body's pose.
     fn momenta(
         &self,
         system: &RigidSystem<D>,
         fluid: &FluidSet<D>,
-        vel: &[Vector<D>],
+        members: &[usize],
     ) -> (Vector<D>, Vector3<f64>) {
-        let members = self.members(fluid);
         let pose = Placement::of(&system.body);
         let r: Vec<Vector<D>> = members
             .iter()
             .map(|&i| pose.rotation * self.offset_of(fluid.id[i]))
             .collect();
-        let v: Vec<Vector<D>> = members.iter().map(|&i| vel[i]).collect();
+        let v: Vec<Vector<D>> = members.iter().map(|&i| fluid.vel[i]).collect();
         let (t, l, _, _) = project(&r, &v, self.particle_mass, &system.body.inverse_inertia());
         (t, l)
     }
@@ -184,13 +183,13 @@ impl<const D: usize> PmsLink<D> {
         dt: f64,
         theta: f64,
     ) -> WallForce<D> {
-        let (t, l) = self.momenta(system, fluid, &fluid.vel);
+        let members = self.members(fluid);
+        let (t, l) = self.momenta(system, fluid, &members);
         let b = &system.body;
         let load = Wrench {
             force: (t - b.velocity) * (b.mass / dt) - gravity * b.mass,
             torque: (l - b.angular_momentum) / dt,
         };
-        let members = self.members(fluid);
         let m = self.particle_mass;
         let pressure = members
             .iter()

@@ -70,7 +70,8 @@ impl<const D: usize> Neighborhood<D> {
 
     pub fn for_fluid(par: &Params<D>, fluid: &FluidSet<D>, walls: &WallSet<D>) -> Self {
         let mut nb = Self::build(par, &fluid.pos, walls);
-        if fluid.has_bodies() {
+        // A case without PMS bodies has none of their particles: no scan of the set.
+        if !par.pms_density.is_empty() {
             nb.density = fluid
                 .body
                 .iter()
