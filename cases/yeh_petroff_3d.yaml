@@ -17,11 +17,11 @@
 # at 0.009 s, is already 2.1 m/s), so the run's time is shifted by that arrival, the first probe
 # time with water over the probe (gauge `probe_level` above the probe's 0.026 m). The force
 # record cannot share that origin: it stays near zero until 0.38 s, while the column's face is
-# 0.086 m behind the probe (VALIDATION.md). No test yet.
+# 0.086 m behind the probe (VALIDATION.md). Test: tests/yeh_petroff.rs at d0 = 0.03.
 # Forces: forces.csv, wall `column` (Fx is the streamwise force the data gives).
-# End: 0.55 s, past the force peak and 0.3 s of the velocity record after the bore's arrival at
-#   the probe (0.24 s at d0 = 0.02); run on, a particle passes through the floor at the far
-#   wall at 0.59 s (open, ARCHITECTURE.md).
+# End: 0.6 s, past the force peak and the velocity record's first 0.35 s after the bore's
+#   arrival at the probe (0.22-0.24 s); it runs on to 1 s at d0 = 0.02 (before the 3D wall
+#   contact of 2026-12-17 a particle fell through the floor at the far wall at 0.59 s).
 # Coarse by default (d0 = 0.02 m: 6 particles across the column) so that it runs in minutes
 # here; the issue's validation resolution is about 1 cm (--set resolution.d0=0.01, hours).
 version: 1
@@ -45,7 +45,7 @@ resolution:
   d0: 0.02
   h_over_d0: 1.3
 simulate:
-  end_time: 0.55
+  end_time: 0.6
   boundary: virtual_marker
   beta: 0.8
   alpha: 0.1

@@ -9,28 +9,10 @@ use washout::simulation::Simulation;
 
 /// The experiment's curve of cases/<case>/reference/<file>: (t, height of the centre).
 fn experiment(case: &str, file: &str) -> Vec<(f64, f64)> {
-    let path = common::root()
-        .join("cases")
-        .join(case)
-        .join("reference")
-        .join(file);
-    std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        .skip(1)
-        .map(|l| {
-            let v: Vec<f64> = l.split(',').map(|x| x.trim().parse().unwrap()).collect();
-            (v[0], v[1])
-        })
+    common::case_reference(case, file)
+        .into_iter()
+        .map(|v| (v[0], v[1]))
         .collect()
-}
-
-/// The simulated height at t, linear between the recorded (t, z).
-fn at(track: &[(f64, f64)], t: f64) -> f64 {
-    let k = track.partition_point(|s| s.0 < t).clamp(1, track.len() - 1);
-    let ((t0, z0), (t1, z1)) = (track[k - 1], track[k]);
-    z0 + (z1 - z0) * (t - t0) / (t1 - t0)
 }
 
 /// Runs a case with one body to its end: (t, centre height) from t = 0.
@@ -49,7 +31,10 @@ fn track(case: &washout::config::model::Case) -> Vec<(f64, f64)> {
 fn rms_over_travel(track: &[(f64, f64)], exp: &[(f64, f64)]) -> f64 {
     let end = track.last().unwrap().0;
     let used: Vec<_> = exp.iter().filter(|e| e.0 >= 0.0 && e.0 <= end).collect();
-    let sum: f64 = used.iter().map(|e| (at(track, e.0) - e.1).powi(2)).sum();
+    let sum: f64 = used
+        .iter()
+        .map(|e| (common::interp(track, e.0) - e.1).powi(2))
+        .sum();
     let rms = (sum / used.len() as f64).sqrt();
     let (lo, hi) = exp.iter().fold((f64::MAX, f64::MIN), |(lo, hi), e| {
         (lo.min(e.1), hi.max(e.1))

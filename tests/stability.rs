@@ -1,5 +1,8 @@
 //! Stability at the extremes of Δt (issue 8), on the dam break at d₀ = 0.04 (h = 0.06 m) to
-//! its end, t = 0.68 s, through the impact on the far wall. The CFL limit of the issue is the
+//! t = 0.75 s, through the impact on the far wall and the splash up it (12–14 m/s; the case
+//! file ends at 0.68 s for its finer spacings, where the run-up later escapes the wall; at
+//! 0.04 it holds to 0.95 s). Ended at 0.68 s, the 2× fixed Δt reached its stop at its last
+//! step or not at all, a knife-edge that the wall-contact change of 2026-12-17 tipped. The CFL limit of the issue is the
 //! adaptive Δt's, 0.25 h/U with U = √(2 g H) = 6.26 m/s, the column's free-fall speed: 2.4 ms.
 //! - Adaptive Δt at 1× and 2× that limit (`cfl` 0.25 and 0.5) must finish; at cfl = 1 the
 //!   impact blows the run up, which must be reported as such, not run on into NaN.
@@ -29,7 +32,13 @@ fn dam_break(tag: &str, set: &str) -> Run {
         .arg(&dir)
         .args(["-q", "simulate"])
         .arg(common::root().join("cases/dam_break_2d.yaml"))
-        .args(["--set", "resolution.d0=0.04", "--set", set])
+        .args([
+            "--set",
+            "resolution.d0=0.04",
+            "--set",
+            "simulate.end_time=0.75",
+        ])
+        .args(["--set", set])
         .output()
         .unwrap();
     Run {
@@ -69,7 +78,7 @@ fn finishes(run: &Run) -> Vec<Vec<f64>> {
     assert!(run.out.status.success(), "{}", stderr(run));
     let (header, rows) = checked_rows(run);
     let t = column(&header, &rows, "t");
-    assert!(*t.last().unwrap() >= 0.68 - 1e-9);
+    assert!(*t.last().unwrap() >= 0.75 - 1e-9);
     rows
 }
 

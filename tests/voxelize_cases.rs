@@ -170,38 +170,48 @@ fn markers_of_particles_at_a_reentrant_edge_reflect_through_the_edge() {
     }
 }
 
-/// A plate 2 d₀ thick (the kernel support is 3 d₀) with water on both sides: after the side
+/// A plate 2 d₀ thick (the kernel support is 2.6 d₀) with water on both sides: after the side
 /// rule no fluid particle over the plate pairs with a wall particle of the other side or
 /// with fluid on the other side, and no marker reads fluid of the other side; without it such
-/// pairs exist (so the test can fail). Water beyond the plate's ends is beside it, not on a
-/// side: it reads the end's particles whatever their normal (isph::side_rule).
-#[test]
-fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
+/// pairs exist (so the test can fail). Water beyond the plate's edges is beside it, not on a
+/// side: it reads the edge's particles whatever their normal (isph::side_rule). Returns the
+/// crossing pairs without and with the rule.
+fn across_a_plate<const D: usize>(
+    fixture_name: &str,
+    lo: [f64; 3],
+    hi: [f64; 3],
+) -> (usize, usize) {
     use washout::config::model::{MeshGeometry, MeshWall};
     use washout::isph::{Neighborhood, Params};
-    let mut case = load_case(&fixture("mesh_girder_2d.yaml"), &[]).expect("loads");
-    let (top, bottom) = (0.31, 0.30);
-    let plate = generate::cuboid([0.3, -0.05, bottom], [0.7, 0.05, top]);
+    let mut case = load_case(&fixture(fixture_name), &[]).expect("loads");
+    let (bottom, top) = (lo[2], hi[2]);
+    let plate = generate::cuboid(lo, hi);
     let solid = Arc::new(MeshSolid::from_mesh(plate, Path::new("plate.stl"), "m").expect("valid"));
-    let section = washout::geometry::Section::slice(&solid, 0.0).expect("cut");
+    let section =
+        (D == 2).then(|| Arc::new(washout::geometry::Section::slice(&solid, 0.0).expect("cut")));
     case.walls[1] = Solid::Mesh(MeshWall {
         geometry: MeshGeometry {
             file: "plate.stl".into(),
             placement: Placement::default(),
             solid,
-            section: Some(Arc::new(section)),
+            section,
         },
         fill: false,
         density: 7850.0,
     });
-    case.fluid.regions[0].max[1] = 0.45;
+    let Solid::Tank { max, .. } = &case.walls[0] else {
+        panic!("the fixture's first wall is its tank")
+    };
+    case.fluid.regions[0].max[D - 1] = max[D - 1] - 0.05;
     case.fluid.regions[0].carve = true;
-    let par = Params::<2>::from_case(&case);
-    let (fluid, walls, _) = scenario::build::<2>(&case, par.radius).expect("builds");
+    let par = Params::<D>::from_case(&case);
+    let (fluid, walls, _) = scenario::build::<D>(&case, par.radius).expect("builds");
     let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
-    let side_of = |x: &Vector<2>| {
-        let z = x[1];
-        if x[0] < 0.3 || x[0] > 0.7 {
+    // Over the plate's footprint (x, and y in 3D): 1 above it, -1 below, 0 elsewhere.
+    let side_of = |x: &Vector<D>| {
+        let z = x[D - 1];
+        let over = (0..D - 1).all(|k| (lo[k]..=hi[k]).contains(&x[k]));
+        if !over {
             0
         } else if z > top {
             1
@@ -211,11 +221,11 @@ fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
             0
         }
     };
-    // The side a plate wall particle serves: the face of its normal (ends excluded).
+    // The side a plate wall particle serves: the face of its normal (edges excluded).
     let serves = |w: usize| {
         let n = walls.normal[w];
-        if n[1].abs() > 0.99 {
-            n[1].signum() as i32
+        if n[D - 1].abs() > 0.99 {
+            n[D - 1].signum() as i32
         } else {
             0
         }
@@ -251,16 +261,39 @@ fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
             }
         }
     }
-    let unfiltered = washout::neighbors::build(&fluid.pos, &nb.all_pos, par.radius, &par.periodic);
-    println!(
-        "fluid-wall and fluid-fluid pairs across the plate: {} unfiltered, {} filtered",
-        crossing(&unfiltered),
-        crossing(&nb.fluid)
+    assert_eq!(
+        marker_crossing, 0,
+        "markers reading fluid of the other side"
     );
+    let unfiltered = washout::neighbors::build(&fluid.pos, &nb.all_pos, par.radius, &par.periodic);
+    (crossing(&unfiltered), crossing(&nb.fluid))
+}
+
+#[test]
+fn across_a_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
+    let (unfiltered, filtered) =
+        across_a_plate::<2>("mesh_girder_2d.yaml", [0.3, -0.05, 0.30], [0.7, 0.05, 0.31]);
+    println!("2D: pairs across the plate: {unfiltered} unfiltered, {filtered} filtered");
     assert!(
-        crossing(&unfiltered) > 0,
+        unfiltered > 0,
         "the set-up must have pairs across the plate"
     );
-    assert_eq!(crossing(&nb.fluid), 0);
-    assert_eq!(marker_crossing, 0);
+    assert_eq!(filtered, 0);
+}
+
+/// The same in 3D (issue 4's thin parts): a plate 2 d₀ thick in the 3D tank, water above and
+/// below it, the side tags from the mesh's faces.
+#[test]
+fn across_a_3d_plate_thinner_than_the_support_no_fluid_reads_the_other_side() {
+    let (unfiltered, filtered) = across_a_plate::<3>(
+        "mesh_girder_3d.yaml",
+        [0.08, -0.03, 0.08],
+        [0.22, 0.03, 0.10],
+    );
+    println!("3D: pairs across the plate: {unfiltered} unfiltered, {filtered} filtered");
+    assert!(
+        unfiltered > 0,
+        "the set-up must have pairs across the plate"
+    );
+    assert_eq!(filtered, 0);
 }

@@ -16,16 +16,21 @@ use crate::particles::WallSet;
 use crate::Vector;
 use rayon::prelude::*;
 
-/// A fluid particle behind the face of a moving wall particle it lies over (within d₀/2 of
-/// its normal line, between it and the surface, 0 ≤ r·n̂ < d) has crossed the solid's
-/// surface between two wall particles (a moving body's face sweeping through the fluid
-/// lattice pushed it there; measured on the floating box, whose bottom let particles into its
-/// shell): it is put back d₀/2 in front of that face and loses its normal velocity into it,
-/// relative to the wall's. Fixed walls (and bodies at rest) are left to the isotropic contact
-/// alone, so their results are unchanged. Water beyond the wall particle (r·n̂ < 0) is on the
-/// solid's far side, not in it: with r·n̂ < d alone the girder's deck particles facing down
-/// threw the water resting on the deck through it, 0.27 m at d₀ = 0.05, and the girder at rest
-/// in still water blew up at its third step.
+/// A fluid particle behind the face of a wall particle it lies over (0 ≤ r·n̂ < d, and
+/// within the lateral radius [`lateral_radius`] of its normal line) has crossed the solid's
+/// surface between wall particles: it is put back d₀/2 in front of that face and loses its
+/// normal velocity into it, relative to the wall's. Two ways in, both measured:
+/// - a moving body's face sweeping through the fluid lattice (the floating box, whose bottom
+///   let particles into its shell);
+/// - in 3D, the open centre of each square of four wall particles: it lies d₀/√2 from all
+///   four, beyond the isotropic contact's d₀/2, and the cells of every layer line up, so a
+///   surge's one-layer tip fell straight through the floor (Yeh & Petroff's bore at
+///   d₀ = 0.02 and the 3D surge at d₀ = 0.5, VALIDATION.md).
+///
+/// Water beyond the wall particle (r·n̂ < 0) is on the solid's far side, not in it: with
+/// r·n̂ < d alone the girder's deck particles facing down threw the water resting on the deck
+/// through it, 0.27 m at d₀ = 0.05, and the girder at rest in still water blew up at its
+/// third step.
 fn behind_face<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
@@ -36,19 +41,17 @@ fn behind_face<const D: usize>(
 ) -> bool {
     let nf = nb.n_fluid;
     let half = 0.5 * par.d0;
+    let lateral = lateral_radius::<D>(par.d0);
     for &j in nb.fluid.of(i) {
         let j = j as usize;
         if !nb.is_wall(j) {
             continue;
         }
         let w = j - nf;
-        if walls.wall_vel[w] == Vector::<D>::zeros() {
-            continue;
-        }
         let n = walls.normal[w];
         let r = par.periodic.displacement(x, &walls.pos[w]);
         let rn = r.dot(&n);
-        if (0.0..walls.dist[w]).contains(&rn) && (r - n * rn).norm() < half {
+        if (0.0..walls.dist[w]).contains(&rn) && (r - n * rn).norm() < lateral {
             *x += n * (walls.dist[w] + half - rn);
             let un = (*u - walls.wall_vel[w]).dot(&n);
             if un < 0.0 {
@@ -58,6 +61,13 @@ fn behind_face<const D: usize>(
         }
     }
     false
+}
+
+/// The radius about a wall particle's normal line that its face covers: the circumradius
+/// of its lattice cell on the face, d₀/2 in 2D, d₀/√2 in 3D (the square centre that the
+/// radius d₀/2 left open is the 3D leak).
+fn lateral_radius<const D: usize>(d0: f64) -> f64 {
+    0.5 * d0 * ((D - 1) as f64).sqrt()
 }
 
 /// The closest distance between a fluid and a wall particle allowed, in units of d₀.
@@ -74,8 +84,6 @@ pub fn apply<const D: usize>(
 ) -> usize {
     let nf = nb.n_fluid;
     let r_min = CONTACT_DISTANCE * par.d0;
-    // Only moving walls need the face check; a scene of fixed walls skips its neighbour pass.
-    let moving = walls.wall_vel.iter().any(|v| *v != Vector::<D>::zeros());
     pos.par_iter_mut()
         .zip(vel.par_iter_mut())
         .enumerate()
@@ -100,9 +108,7 @@ pub fn apply<const D: usize>(
                 }
                 moved = true;
             }
-            if moving {
-                moved |= behind_face(par, nb, walls, i, x, u);
-            }
+            moved |= behind_face(par, nb, walls, i, x, u);
             usize::from(moved)
         })
         .sum()

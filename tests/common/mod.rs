@@ -20,7 +20,23 @@ pub fn case(name: &str, sets: &[&str]) -> Case {
 
 /// Read a reference CSV of tests/data: '#' lines are its header comments, then a column row.
 pub fn reference(name: &str) -> Vec<Vec<f64>> {
-    let text = std::fs::read_to_string(root().join("tests/data").join(name)).unwrap();
+    reference_at(&root().join("tests/data").join(name))
+}
+
+/// Read a case's reference CSV, cases/<case>/reference/<name>, laid out as in tests/data.
+pub fn case_reference(case: &str, name: &str) -> Vec<Vec<f64>> {
+    reference_at(&root().join("cases").join(case).join("reference").join(name))
+}
+
+/// y at t, linear between the samples (t, y) sorted by t, extrapolated along the end segments.
+pub fn interp(track: &[(f64, f64)], t: f64) -> f64 {
+    let k = track.partition_point(|s| s.0 < t).clamp(1, track.len() - 1);
+    let ((t0, z0), (t1, z1)) = (track[k - 1], track[k]);
+    z0 + (z1 - z0) * (t - t0) / (t1 - t0)
+}
+
+fn reference_at(path: &Path) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     text.lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
         .skip(1)
