@@ -6,7 +6,8 @@
 # at 10 m/s is fed by the inflow 50 m from the left corner across the whole width (its buffer
 # 3 m long here, the two kernel supports it needs at d0 = 0.5).
 # Coarse: d0 = 0.5 (the girder 3 particles tall, its webs and deck thinner than d0: `check`
-# warns); the bed is 2 m thick so that it holds the kernel support's three layers. Finer runs:
+# warns); the bed is 2 m thick so that it holds the kernel support's three layers, the side walls
+# 2 m thick so that their outer faces lie on the lattice too. Finer runs:
 # `--set resolution.d0=0.25` (about 8x the particles). Results in VALIDATION.md.
 version: 1
 case: surge_washout_3d
@@ -21,11 +22,11 @@ fluid:
       velocity: [10.0, 0.0, 0.0]
 walls:
   - name: bed
-    box: { min: [47.0, -8.0, -2.0], max: [125.0, 8.0, 0.0] }
+    box: { min: [47.0, -8.25, -2.0], max: [125.0, 8.25, 0.0] }
   - name: side_left
-    box: { min: [47.0, -8.0, 0.0], max: [125.0, -6.25, 20.0] }
+    box: { min: [47.0, -8.25, 0.0], max: [125.0, -6.25, 20.0] }
   - name: side_right
-    box: { min: [47.0, 6.25, 0.0], max: [125.0, 8.0, 20.0] }
+    box: { min: [47.0, 6.25, 0.0], max: [125.0, 8.25, 20.0] }
   - name: girder
     mesh:
       file: ../geometry/girder_real_segment_mm.stl

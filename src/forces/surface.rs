@@ -127,10 +127,13 @@ pub fn face_pressure_mean<const D: usize>(
     (weight > 0.0).then(|| sum / weight)
 }
 
-/// Flat faces of boxes and tanks: each first-layer wall particle stands for an area d₀^(D−1)
-/// of every face it lies d₀/2 behind (a particle in a box's corner for both faces); under an
-/// inclined plane every wall particle less than d₀ deep for the area d₀^(D−1) at its face
-/// point.
+/// Flat faces of boxes and tanks: each first-layer wall particle (less than d₀ behind a face,
+/// measured along the face's axis) stands for an area d₀^(D−1) of that face at the face point
+/// straight in front of it (a particle in a box's corner for both faces); under an inclined
+/// plane every wall particle less than d₀ deep for the area d₀^(D−1) at its face point. On
+/// the lattice the first layer lies d₀/2 behind each face; a face off it (Yeh & Petroff's
+/// column at d₀ = 0.04, faces at 22.5 d₀) has its first layer elsewhere in (0, d₀), where
+/// the former test for d₀/2 found no face point and the column read a force of exactly 0.
 fn lattice<const D: usize>(
     par: &Params<D>,
     solids: &Solids<D>,
@@ -145,7 +148,15 @@ fn lattice<const D: usize>(
             .distance(&x)
             .is_some_and(|(s, _, _)| s.abs() < 1e-9 * d0)
     };
+    // The faces along each axis: (coordinate, direction into the fluid).
+    let faces = |axis: usize| match &solids.shapes[body as usize] {
+        Shape::Box { lo, hi } => [(lo[axis], -1.0), (hi[axis], 1.0)],
+        Shape::Tank { lo, hi } => [(lo[axis], 1.0), (hi[axis], -1.0)],
+        _ => [(f64::NAN, 0.0); 2],
+    };
     let plane = matches!(solids.shapes[body as usize], Shape::Plane { .. });
+    // A layer exactly on a face (voxelize::in_solid makes such a row walls) is the first.
+    let first = -1e-9 * d0..d0 * (1.0 - 1e-9);
     for k in (0..w.len()).filter(|&k| w.solid[k] == body) {
         if plane {
             // Under an inclined plane the lattice points with 0 < d < d₀ are d₀^(D−1)-dense
@@ -160,14 +171,18 @@ fn lattice<const D: usize>(
             continue;
         }
         for axis in 0..D {
-            for sign in [-1.0, 1.0] {
+            for (at, sign) in faces(axis) {
+                if !first.contains(&(sign * (at - w.pos[k][axis]))) {
+                    continue;
+                }
                 let mut e = Vector::<D>::zeros();
                 e[axis] = sign;
-                // The face point d₀/2 away, with fluid lattice d₀/2 beyond it.
-                let face = w.pos[k] + e * (0.5 * d0);
+                let mut face = w.pos[k];
+                face[axis] = at;
+                // The face point, with fluid lattice d₀/2 beyond it.
                 if on_face(face)
                     && solids
-                        .distance(&(w.pos[k] + e * d0))
+                        .distance(&(face + e * (0.5 * d0)))
                         .is_some_and(|(s, _, _)| s > 0.0)
                 {
                     add(face, -e * (face_pressure(par, w, k, &face) * area));

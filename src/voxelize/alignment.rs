@@ -1,4 +1,5 @@
-//! Faces of tanks and boxes off the case lattice (DESIGN §3). Lattice points sit at
+//! Faces of tanks and boxes off the case lattice (DESIGN §3): every face of a box, and a
+//! tank's faces beside the water. Lattice points sit at
 //! origin + (i + ½) d₀, so a face at origin + i d₀ lies half a spacing from the particles on
 //! both sides. A face elsewhere leaves the fluid closer to it than d₀/2 and the wall's first
 //! layer further than d₀/2 inside; a face on a row of lattice points makes that row walls at
@@ -7,6 +8,8 @@
 //! water, which leaked through it).
 
 use crate::config::model::{Case, Solid};
+use crate::geometry::Shape;
+use crate::Vector;
 
 /// How far (in d₀) from a lattice face a face may lie before it is reported.
 const TOLERANCE: f64 = 1.0e-6;
@@ -27,7 +30,30 @@ fn touches_water(case: &Case, min: &[f64], max: &[f64], k: usize, x: f64) -> boo
     })
 }
 
-/// One warning per face of a tank or box beside the water that is not on the lattice.
+/// Whether the centre of the face at `x` on axis `k` of wall `w`'s box lies where no water
+/// can reach it: inside another wall (a column's foot in the floor) or outside the domain
+/// (a bed carried on beyond a periodic side).
+fn out_of_reach<const D: usize>(
+    case: &Case,
+    w: usize,
+    min: &[f64],
+    max: &[f64],
+    k: usize,
+    x: f64,
+) -> bool {
+    let mut centre = Vector::<D>::from_iterator((0..D).map(|a| 0.5 * (min[a] + max[a])));
+    centre[k] = x;
+    let outside =
+        (0..D).any(|a| centre[a] <= case.domain.min[a] || centre[a] >= case.domain.max[a]);
+    outside
+        || case
+            .walls
+            .iter()
+            .enumerate()
+            .any(|(v, solid)| v != w && Shape::<D>::from_config(solid).distance(&centre).0 <= 0.0)
+}
+
+/// One warning per face of a box, or of a tank beside the water, that is not on the lattice.
 pub fn warnings<const D: usize>(case: &Case) -> Vec<String> {
     let d0 = case.resolution.d0;
     let origin = crate::scenario::lattice::<D>(case).origin;
@@ -52,13 +78,18 @@ pub fn warnings<const D: usize>(case: &Case) -> Vec<String> {
                 if open_top && bound == "max" && k + 1 == face.len() {
                     continue;
                 }
-                if !touches_water(case, min, max, k, x) {
+                // A box stands in the flow, and water reaches every face of it in time (Yeh &
+                // Petroff's column, dry at the start); a tank's faces away from the water stay dry.
+                if kind == "tank" && !touches_water(case, min, max, k, x) {
+                    continue;
+                }
+                if kind == "box" && out_of_reach::<D>(case, w, min, max, k, x) {
                     continue;
                 }
                 let cells = (x - origin[k]) / d0;
                 if (cells - cells.round()).abs() > TOLERANCE {
                     out.push(format!(
-                        "walls[{w}].{kind}.{bound}[{k}] ({} = {x} m) is {cells:.3} d0 from the lattice origin, not a whole number: the nearest lattice points are {:.3} d0 from it instead of 0.5 (the wall stands off its face, and fluid against it can leak through it); make the distances multiples of d0 = {d0} m",
+                        "walls[{w}].{kind}.{bound}[{k}] ({} = {x} m) is {cells:.3} d0 from the lattice origin, not a whole number: the nearest lattice points are {:.3} d0 from it instead of 0.5 (the wall stands off its face, fluid against it can leak through it, and a box's surface integral, the forces.csv `_s` columns, is not evaluated); make the distances multiples of d0 = {d0} m",
                         axis_name(k),
                         (cells - cells.floor() - 0.5).abs(),
                     ));
@@ -86,12 +117,18 @@ mod tests {
 
     #[test]
     fn a_face_beside_the_water_off_the_lattice_is_warned_about() {
-        // Aligned, but for the open top (0.53 m, 26.5 d0), which has no face, and the box's top
-        // above the water (0.45 m, 22.5 d0).
-        assert!(warnings::<2>(&case("1.0", "0.45")).is_empty());
+        // Aligned, but for the open top (0.53 m, 26.5 d0), which has no face.
+        assert!(warnings::<2>(&case("1.0", "0.46")).is_empty());
         // The tank's far wall 50.5 d0 out, beside the water's d0-grown region only through
         // the other axes — it is 0.51 m beyond the region, so not either.
-        assert!(warnings::<2>(&case("1.01", "0.45")).is_empty());
+        assert!(warnings::<2>(&case("1.01", "0.46")).is_empty());
+        // A box's top off the lattice above the water (0.45 m, 22.5 d0): the water can reach it.
+        let w = warnings::<2>(&case("1.0", "0.45"));
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(
+            w[0].starts_with("walls[1].box.max[1] (z = 0.45 m) is 22.500 d0"),
+            "{w:?}"
+        );
         // The box's top 10.5 d0 up, inside the water's height.
         let w = warnings::<2>(&case("1.0", "0.21"));
         assert_eq!(w.len(), 1, "{w:?}");
