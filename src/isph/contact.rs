@@ -113,3 +113,46 @@ pub fn apply<const D: usize>(
         })
         .sum()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::particles::FluidSet;
+    use std::path::Path;
+
+    /// A particle that a step has carried 0.3 d₀ below a 3D floor's face at the centre of a
+    /// square of four wall particles, moving down at 3 m/s. The isotropic contact alone
+    /// cannot see it (the four are 0.73 d₀ away, beyond d₀/2): the leak of Yeh & Petroff's
+    /// bore and the 3D surge. The behind-face check puts it d₀/2 in front of the face and
+    /// takes its velocity into the floor.
+    #[test]
+    fn a_particle_below_the_open_centre_of_a_3d_floor_square_is_put_back_in_front_of_it() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let case = crate::config::load_case(&root.join("cases/hydrostatic_3d.yaml"), &[]).unwrap();
+        let par = Params::<3>::from_case(&case);
+        let (_, walls, _) = crate::scenario::build::<3>(&case, par.radius).unwrap();
+        let d0 = par.d0;
+        // Wall particles stand at (i + ½) d₀ over the floor (z = 0): a square's centre at 4 d₀.
+        let (x, y) = (4.0 * d0, 4.0 * d0);
+        let mut fluid = FluidSet::<3>::default();
+        fluid.push(
+            Vector::<3>::new(x, y, 0.5 * d0),
+            Vector::<3>::zeros(),
+            1000.0,
+        );
+        let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
+        let nearest = (0..walls.len())
+            .map(|w| (walls.pos[w] - Vector::<3>::new(x, y, -0.3 * d0)).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(nearest > CONTACT_DISTANCE * d0, "{nearest}");
+        let mut pos = vec![Vector::<3>::new(x, y, -0.3 * d0)];
+        let mut vel = vec![Vector::<3>::new(0.5, 0.0, -3.0)];
+        assert_eq!(apply(&par, &nb, &walls, &mut pos, &mut vel), 1);
+        assert!(
+            (pos[0] - Vector::<3>::new(x, y, 0.5 * d0)).norm() < 1e-12 * d0,
+            "{}",
+            pos[0]
+        );
+        assert_eq!(vel[0], Vector::<3>::new(0.5, 0.0, 0.0));
+    }
+}
