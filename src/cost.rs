@@ -21,8 +21,8 @@ const PER_ITERATION: f64 = 0.19;
 /// surge: 37 a solve at 114).
 const ITERATIONS_PER_ACROSS: f64 = 0.35;
 /// A free force-coupled body (held by no anchor or bearing: floating, or resting on a
-/// `ground`) needs the
-/// coupling's sub-iterations, more of them once it moves than at the start: its solve
+/// `ground`) needs the coupling's sub-iterations, more of them once it moves than at the
+/// start: its solve
 /// iterations a step grow by [`FREE_BODY_ITERATIONS`] over the timed ones and Δt falls by
 /// [`FREE_BODY_STEPS`]. Both measured on the floating and the sinking box (d₀ = 0.01, first
 /// second: 378 and 298 iterations a step against 138 and 143 timed; 146 and 214 steps against

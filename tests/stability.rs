@@ -69,15 +69,10 @@ fn checked_rows(run: &Run) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
-fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
-    let k = header.iter().position(|h| h == name).unwrap();
-    rows.iter().map(|r| r[k]).collect()
-}
-
 fn finishes(run: &Run) -> Vec<Vec<f64>> {
     assert!(run.out.status.success(), "{}", stderr(run));
     let (header, rows) = checked_rows(run);
-    let t = column(&header, &rows, "t");
+    let t = common::column(&header, &rows, "t");
     assert!(*t.last().unwrap() >= 0.75 - 1e-9);
     rows
 }
@@ -93,8 +88,8 @@ fn stops(run: &Run, event: &str) -> (String, Vec<f64>) {
     );
     let (header, rows) = checked_rows(run);
     let (dt, u) = (
-        column(&header, &rows, "dt"),
-        column(&header, &rows, "u_max"),
+        common::column(&header, &rows, "dt"),
+        common::column(&header, &rows, "u_max"),
     );
     let courant = dt.iter().zip(&u).map(|(dt, u)| dt * u / 0.06).collect();
     (msg, courant)

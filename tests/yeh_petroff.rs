@@ -21,14 +21,6 @@ const D0: &str = "0.03";
 /// The velocity record's span compared (its first 0.35 s, all of it up to the run's end).
 const SPAN: f64 = 0.35;
 
-fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
-    let k = header
-        .iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
-    rows.iter().map(|r| r[k]).collect()
-}
-
 /// The record's scatter: the RMS residual of its points about a straight line fitted to the
 /// points within ±0.025 s of each (those with at least 4 such neighbours).
 fn scatter(record: &[(f64, f64)]) -> f64 {
@@ -140,9 +132,9 @@ fn bore_on_a_column_probe_velocity_and_peak_force_at_a_coarse_spacing() {
         .unwrap();
     let (gh, gr) = read_csv(&stage.join("gauges.csv")).unwrap();
     let (tg, ux, level) = (
-        column(&gh, &gr, "t"),
-        column(&gh, &gr, "probe_ux"),
-        column(&gh, &gr, "probe_level"),
+        common::column(&gh, &gr, "t"),
+        common::column(&gh, &gr, "probe_ux"),
+        common::column(&gh, &gr, "probe_level"),
     );
     let arrival = tg
         .iter()
@@ -192,7 +184,10 @@ fn bore_on_a_column_probe_velocity_and_peak_force_at_a_coarse_spacing() {
     );
 
     let (fh, fr) = read_csv(&stage.join("forces.csv")).unwrap();
-    let (tf, fx) = (column(&fh, &fr, "t"), column(&fh, &fr, "column_Fx"));
+    let (tf, fx) = (
+        common::column(&fh, &fr, "t"),
+        common::column(&fh, &fr, "column_Fx"),
+    );
     let post = case.post.as_ref().expect("the case has a post section");
     let (peak, after_rise, steady) = filtered_force(&tf, &fx, post.cutoff_hz, post.order);
     let (mt, mf) = measured_force();

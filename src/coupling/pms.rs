@@ -65,6 +65,19 @@ pub fn particle_mass_properties<const D: usize>(pos: &[Vector<D>], m: f64) -> Op
     })
 }
 
+/// Eqs. 17–18's sums for particles of mass m with velocities v at world offsets r from the
+/// centroid: (T = the mean of v, L = Σ r × m v).
+fn momenta_of<const D: usize>(
+    particles: impl Iterator<Item = (Vector<D>, Vector<D>)>,
+    m: f64,
+) -> (Vector<D>, Vector3<f64>) {
+    let (n, sum, l) = particles.fold(
+        (0usize, Vector::<D>::zeros(), Vector3::zeros()),
+        |(n, s, l), (r, v)| (n + 1, s + v, l + moment(&r, &(v * m))),
+    );
+    (sum / n as f64, l)
+}
+
 /// Eqs. 17–19 for velocities `vel` at world offsets `r` from the centroid, with the world
 /// inverse inertia `i_inv` of the particles: (T, L = Σ r × m v, ω, the rigid velocities).
 pub fn project<const D: usize>(
@@ -73,12 +86,7 @@ pub fn project<const D: usize>(
     m: f64,
     i_inv: &Matrix3<f64>,
 ) -> (Vector<D>, Vector3<f64>, Vector3<f64>, Vec<Vector<D>>) {
-    let n = vel.len() as f64;
-    let t = vel.iter().fold(Vector::<D>::zeros(), |s, v| s + v) / n;
-    let l = r
-        .iter()
-        .zip(vel)
-        .fold(Vector3::zeros(), |s, (r, v)| s + moment(r, &(v * m)));
+    let (t, l) = momenta_of(r.iter().copied().zip(vel.iter().copied()), m);
     let omega = i_inv * l;
     let rigid = r.iter().map(|r| t + spin(&omega, r)).collect();
     (t, l, omega, rigid)
@@ -161,13 +169,12 @@ impl<const D: usize> PmsLink<D> {
         members: &[usize],
     ) -> (Vector<D>, Vector3<f64>) {
         let pose = Placement::of(&system.body);
-        let r: Vec<Vector<D>> = members
-            .iter()
-            .map(|&i| pose.rotation * self.offset_of(fluid.id[i]))
-            .collect();
-        let v: Vec<Vector<D>> = members.iter().map(|&i| fluid.vel[i]).collect();
-        let (t, l, _, _) = project(&r, &v, self.particle_mass, &system.body.inverse_inertia());
-        (t, l)
+        momenta_of(
+            members
+                .iter()
+                .map(|&i| (pose.rotation * self.offset_of(fluid.id[i]), fluid.vel[i])),
+            self.particle_mass,
+        )
     }
 
     /// After a fluid step: projects the body's particle velocities (eqs. 17–19), advances its

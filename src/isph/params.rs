@@ -1,8 +1,7 @@
 //! The constant parameters of a run, resolved once from the case (DESIGN §2 defaults).
 
 use crate::config::model::{
-    BlowUp, BodyCoupling, BoundaryKind, Case, FreeSurface, Relaxation, Shifting, Solver, TimeStep,
-    Turbulence,
+    BlowUp, BoundaryKind, Case, FreeSurface, Relaxation, Shifting, Solver, TimeStep, Turbulence,
 };
 use crate::kernel::Kernel;
 use crate::neighbors::Periodicity;
@@ -68,7 +67,7 @@ pub struct Params<const D: usize> {
     pub inflow: Option<crate::scenario::inflow::Buffer<D>>,
     /// x of the outflow plane (`outflow:`), if the case has one.
     pub outflow: Option<f64>,
-    /// ρ_s of each PMS body, by its `FluidSet::body` tag (coupling::pms).
+    /// ρ_s of each PMS body, by its `FluidSet::body` tag (the order of coupling::body_order).
     pub pms_density: Vec<f64>,
 }
 
@@ -155,12 +154,15 @@ impl<const D: usize> Params<D> {
                 -accel[D - 1],
             ),
             outflow: case.outflow.map(|o| o.x),
-            pms_density: case
-                .bodies
-                .iter()
-                .flatten()
-                .filter(|b| b.coupling == BodyCoupling::Pms)
-                .map(|b| b.density)
+            pms_density: crate::coupling::body_order(case)
+                .1
+                .into_iter()
+                .map(|k| {
+                    case.bodies[k]
+                        .as_ref()
+                        .expect("body_order lists bodies")
+                        .density
+                })
                 .collect(),
         };
         par.face_flux = super::forces::lattice_face_flux(&par);

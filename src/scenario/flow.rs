@@ -59,8 +59,8 @@ pub fn exchange<const D: usize>(par: &Params<D>, st: &mut State<D>, dt: f64) {
     }
 }
 
-/// The row of flow.csv at the state's time (water only, not PMS bodies): t, fluid, created, deleted, volume_in, volume_out,
-/// stored_volume.
+/// The row of flow.csv at the state's time (water only, not PMS bodies): t, fluid, created,
+/// deleted, volume_in, volume_out, stored_volume.
 pub fn row<const D: usize>(par: &Params<D>, st: &State<D>) -> Vec<f64> {
     let v = particle_volume(par);
     let f = &st.flow;

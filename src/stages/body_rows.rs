@@ -17,8 +17,9 @@ fn axes(dim: usize) -> &'static [&'static str] {
     }
 }
 
-/// Per moving body of the case, in the order of `State::bodies` (coupling::body_order): its name and, per support, (name, how many rigid supports it
-/// made: the outline's vertices for a `ground`, else 1). Empty without moving bodies.
+/// Per moving body of the case, in the order of `State::bodies` (coupling::body_order): its
+/// name and, per support, (name, how many rigid supports it made: the outline's vertices for a
+/// `ground`, else 1). Empty without moving bodies.
 pub type BodyLayout = Vec<(String, Vec<(String, usize)>)>;
 
 /// The layout of bodies.csv, made once per run (`Outputs::new`).

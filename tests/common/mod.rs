@@ -28,6 +28,15 @@ pub fn case_reference(case: &str, name: &str) -> Vec<Vec<f64>> {
     reference_at(&root().join("cases").join(case).join("reference").join(name))
 }
 
+/// The column `name` of a CSV table read by `washout::io::read_csv`.
+pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let k = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    rows.iter().map(|r| r[k]).collect()
+}
+
 /// y at t, linear between the samples (t, y) sorted by t, extrapolated along the end segments.
 pub fn interp(track: &[(f64, f64)], t: f64) -> f64 {
     let k = track.partition_point(|s| s.0 < t).clamp(1, track.len() - 1);
