@@ -6,10 +6,10 @@
 # water x in [0, 1] m to 0.2 m at 0.5 m/s at the start; a weir 0.08 m high (two cells at
 # d0 = 0.04; 0.062 m is the broad-crested height for q) from x = 1.0 to 1.1 m; outflow x = 1.1.
 # Validates: the buffer's layers across a width (3D lattice), ids, the volume made = U h_in W t
-# (tests/inflow.rs). Coarse here (d0 = 0.04, 5 rows over h_in, ~3 s on 2 cores to 2 s; at the
-# default CFL 0.25 a particle goes through the bed at t = 1.67 s, so cfl = 0.1). Finer:
-# --set resolution.d0=0.02 --set simulate.time_step.cfl=0.25 (5000 fluid particles, ~2 min on
-# 2 cores to t = 1.5 s).
+# (tests/inflow.rs). Coarse here (d0 = 0.04, 5 rows over h_in, ~4 s on 2 cores to 2 s; before
+# the 3D wall contact of 2026-12-17 a particle went through the bed at t = 1.67 s at CFL 0.25,
+# which the case then avoided with cfl = 0.1). Finer: --set resolution.d0=0.02 (5000 fluid
+# particles, ~2 min on 2 cores to t = 1.5 s).
 version: 1
 case: inflow_channel_3d
 dimension: 3
@@ -34,7 +34,6 @@ simulate:
   beta: 0.8
   alpha: 0.1
   shifting: { coefficient: 2.0, max_fraction: 0.1 }
-  time_step: { cfl: 0.1 }
 output:
   frame_interval: 0.1
   probe_interval: 0.01

@@ -40,7 +40,13 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
         if threads == 1 { "" } else { "s" },
         match cost.timed_steps {
             0 => "a step failed when timed: from the particle count alone".to_string(),
-            n => format!("{n} steps timed here at {:.3} s each", cost.step_seconds),
+            n if cost.timed_particles == cost.particles => {
+                format!("{n} steps timed here at {:.3} s each", cost.step_seconds)
+            }
+            n => format!(
+                "{n} steps timed here at d0 = {:.4} m ({} particles), {:.3} s each scaled to this spacing",
+                cost.timed_d0, cost.timed_particles, cost.step_seconds
+            ),
         },
         cost.memory_mb,
     );

@@ -35,6 +35,14 @@ const FREE_BODY_STEPS: f64 = 1.7;
 /// 29 a step against 5.4 over the run and a wall time 2.3× too long).
 const TIMED_STEPS: usize = 5;
 const TIMED_SECONDS: f64 = 5.0;
+/// A scene of more particles is timed at a coarser spacing, the same case with d₀ scaled so
+/// that it holds about this many, and the step's time scaled back by the particle count and
+/// the solve's iterations (which grow as the particles across, N^(1/D)): timing a step builds
+/// its neighbour lists, PPE matrix and ILU(0) factor, and at the full 1.35·10⁶ particles of
+/// girder_real_voxelize_3d that took 7.1 GB and 68 s (VALIDATION.md, "Cost estimate").
+const TIMED_PARTICLES: usize = 200_000;
+/// The coarse scene may hold this much more than the cap.
+const COARSE_SLACK: f64 = 1.25;
 /// Bytes of the process before any particle (binary, thread pool, tables): the still tank's
 /// 11.5 MB peak less its 1254 particles.
 const BASE_BYTES: f64 = 8.5e6;
@@ -57,10 +65,15 @@ pub struct Estimate {
     pub dt: f64,
     pub steps: f64,
     pub iterations: f64,
-    /// The wall time of a step as timed at the start, and the steps timed (0 when a timed step
-    /// failed: the estimate is then the particle count × [`BASE`] µs a step).
+    /// The wall time of a step as timed at the start (scaled to the case's spacing when timed
+    /// coarser), and the steps timed (0 when a timed step failed: the estimate is then the
+    /// particle count × [`BASE`] µs a step).
     pub step_seconds: f64,
     pub timed_steps: usize,
+    /// The spacing and particle count the steps were timed at: the case's own, or coarser
+    /// above [`TIMED_PARTICLES`].
+    pub timed_d0: f64,
+    pub timed_particles: usize,
     pub wall_seconds: f64,
     pub memory_mb: f64,
 }
@@ -154,8 +167,54 @@ fn time_steps<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Option<(f
     ))
 }
 
+/// A step of `sim`'s scene timed as [`time_steps`] does, on `sim` itself up to
+/// `cap` particles and above them on the case rebuilt at a coarser d₀ holding about `cap`,
+/// scaled back: (wall time of a step, solve iterations of a step, steps timed, d₀ and
+/// particles timed).
+fn time_scene<const D: usize>(
+    case: &Case,
+    sim: &mut Simulation<D>,
+    particles: usize,
+    cap: usize,
+) -> Option<(f64, f64, usize, f64, usize)> {
+    if particles <= cap {
+        let (seconds, iterations, steps) = time_steps(case, sim)?;
+        return Some((seconds, iterations, steps, sim.par.d0, particles));
+    }
+    // Walls thin out more slowly than the water (a shell over a volume), so the first
+    // coarsening can leave more than the cap: coarsen again, at most twice.
+    let mut coarse = case.clone();
+    let mut n = particles;
+    let mut small = None;
+    for _ in 0..3 {
+        if n as f64 <= COARSE_SLACK * cap as f64 {
+            break;
+        }
+        coarse.resolution.d0 *= (n as f64 / cap as f64).powf(1.0 / D as f64);
+        let built = Simulation::<D>::new(&coarse).ok()?;
+        n = built.state.fluid.len() + built.state.walls.len();
+        small = Some(built);
+    }
+    let mut small = small?;
+    let (seconds, iterations, steps) = time_steps(&coarse, &mut small)?;
+    let ratio = particles as f64 / n as f64;
+    let fine_iterations = iterations * ratio.powf(1.0 / D as f64);
+    let seconds = seconds * ratio * (BASE + PER_ITERATION * fine_iterations)
+        / (BASE + PER_ITERATION * iterations);
+    Some((seconds, fine_iterations, steps, coarse.resolution.d0, n))
+}
+
 /// The estimate for `sim` as set up, to the case's end time. Steps `sim` (it is spent).
 pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimate {
+    estimate_timing_at_most(case, sim, TIMED_PARTICLES)
+}
+
+/// [`estimate`], timing a scene of more than `cap` particles at a coarser spacing.
+fn estimate_timing_at_most<const D: usize>(
+    case: &Case,
+    sim: &mut Simulation<D>,
+    cap: usize,
+) -> Estimate {
     let par = &sim.par;
     let end_time = case.simulate.end_time;
     let nf = sim.state.fluid.len();
@@ -205,8 +264,14 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
     // The run's mean particle count: an inflow's particles grow linearly with time.
     let mean_fluid = nf as f64 + 0.5 * inflow_particles;
     let mean_particles = particles as f64 + 0.5 * inflow_particles;
-    let (step_seconds, timed_iterations, timed_steps) =
-        time_steps(case, sim).unwrap_or((particles as f64 * BASE * 1e-6, 0.0, 0));
+    let (step_seconds, timed_iterations, timed_steps, timed_d0, timed_particles) =
+        time_scene(case, sim, particles, cap).unwrap_or((
+            particles as f64 * BASE * 1e-6,
+            0.0,
+            0,
+            case.resolution.d0,
+            particles,
+        ));
     let iterations = if free_body {
         FREE_BODY_ITERATIONS * timed_iterations
     } else if speed > 0.0 {
@@ -229,7 +294,46 @@ pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimat
         iterations,
         step_seconds,
         timed_steps,
+        timed_d0,
+        timed_particles,
         wall_seconds: steps * step_seconds * growth,
         memory_mb,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn dam_break() -> (Case, Simulation<2>) {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/dam_break_2d.yaml");
+        let set = crate::config::parse_override("resolution.d0=0.04").unwrap();
+        let case = crate::config::load_case(&path, &[set]).unwrap();
+        let sim = Simulation::<2>::new(&case).unwrap();
+        (case, sim)
+    }
+
+    /// Above the cap the steps are timed on the same case at a coarser d₀ holding about cap
+    /// particles (at most 25 % over it, and not under half of it), and the estimate
+    /// keeps the full scene's particles, Δt and steps, which do not depend on the timing.
+    #[test]
+    fn a_scene_over_the_cap_is_timed_coarser_and_scaled() {
+        let (case, mut full) = dam_break();
+        let whole = estimate(&case, &mut full);
+        assert_eq!(whole.timed_particles, whole.particles);
+        assert_eq!(whole.timed_d0, 0.04);
+        let (case, mut capped) = dam_break();
+        let cap = 600;
+        let coarse = estimate_timing_at_most(&case, &mut capped, cap);
+        assert!(coarse.timed_steps > 0, "{coarse:?}");
+        let held = coarse.timed_particles as f64 / cap as f64;
+        assert!((0.5..=COARSE_SLACK).contains(&held), "{coarse:?}");
+        assert!(coarse.timed_d0 > 0.04 * 1.5, "{coarse:?}");
+        assert_eq!(
+            (coarse.particles, coarse.steps, coarse.dt),
+            (whole.particles, whole.steps, whole.dt)
+        );
+        assert!(coarse.step_seconds > 0.0 && coarse.wall_seconds.is_finite());
     }
 }

@@ -22,7 +22,10 @@ pub struct Simulation<const D: usize> {
     pub solids: Solids<D>,
     /// Per solid: the point moments are taken about (forces::centre).
     pub centres: Vec<Vector<D>>,
-    surface: SurfaceIntegral<D>,
+    /// Built at the first force evaluation, not at the start: for a meshed solid it holds
+    /// every surface sample's wall neighbours (3.3 GB for girder_real_voxelize_3d), which
+    /// `check` never needs. The fixed solids' walls it reads do not change after the start.
+    surface: std::sync::OnceLock<SurfaceIntegral<D>>,
     /// The moving bodies' wall geometry in their body frames (their states: `state.bodies`).
     pub coupling: Coupling<D>,
     /// The fluid's force on each moving body over the last step (moments about its centre
@@ -89,7 +92,7 @@ impl<const D: usize> Simulation<D> {
         };
         let solids = Solids::from_config(&case.walls, &case.bodies);
         Ok(Simulation {
-            surface: SurfaceIntegral::new(&par, &solids, &state.walls),
+            surface: std::sync::OnceLock::new(),
             centres: case.walls.iter().map(crate::forces::centre).collect(),
             loads: Vec::new(),
             coupling,
@@ -172,9 +175,10 @@ impl<const D: usize> Simulation<D> {
                     body,
                     centre,
                 );
-                let (surface, surface_moment) =
-                    self.surface
-                        .force(&self.par, &self.solids, &s.walls, body, centre);
+                let (surface, surface_moment) = self
+                    .surface
+                    .get_or_init(|| SurfaceIntegral::new(&self.par, &self.solids, &s.walls))
+                    .force(&self.par, &self.solids, &s.walls, body, centre);
                 BodyForce {
                     pair,
                     surface,

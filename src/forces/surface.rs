@@ -16,7 +16,9 @@ use crate::Vector;
 /// on its side (a thin plate's other face has the opposite normal), within the support.
 struct Sampled<const D: usize> {
     sample: SurfaceSample<D>,
-    near: Vec<u32>,
+    /// A boxed slice: a collected Vec kept 40 % spare capacity (girder_real_voxelize_3d's
+    /// 10⁷ samples held 4.8·10⁸ neighbours in room for 6.7·10⁸).
+    near: Box<[u32]>,
 }
 
 /// Surface samples of every mesh solid with their wall neighbours, made once: the walls are
