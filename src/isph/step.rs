@@ -212,6 +212,12 @@ pub fn step<const D: usize>(
             *x += d;
         }
     }
+    // The force limit's |a|_max (DESIGN §2) is the particles' whole acceleration, pressure
+    // included, (u^{n+1} − uⁿ)/Δt before the wall contact's velocity clips, and never below
+    // the explicit part's.
+    let f_max = f_max.max(crate::reduce::max(nf, |i| {
+        (u_new[i] - st.fluid.vel[i]).norm() / dt
+    }));
     let mut u_new = u_new;
     st.pressure_accel = grad;
     let wall_contacts = contact::apply(par, &nb, &st.walls, &mut pos_new, &mut u_new);

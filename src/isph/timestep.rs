@@ -1,5 +1,8 @@
 //! Adaptive Δt (DESIGN §2): Δt = min(C_cfl h/U_max, C_ν h²/ν_eff, C_f √(h/|f|_max), Δt_max),
-//! U_max measured every step; a fixed Δt is used as given but checked against these limits.
+//! U_max measured every step, |f|_max the particles' whole acceleration of the last step
+//! (pressure included, isph::step; never below the explicit forces'): with the explicit part
+//! alone a heaving box's corners and an impact outran Δt (VALIDATION.md, "Stability at the
+//! extremes"). A fixed Δt is used as given but checked against these limits.
 
 use super::Params;
 
