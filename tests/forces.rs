@@ -93,3 +93,61 @@ fn wall_pressure_gauge_reads_hydrostatics_and_air() {
         );
     }
 }
+
+/// The tank's floor and four side walls as five separate solids, 3D, still water 0.2 m deep
+/// at d₀ = 0.025 (8 particles deep): each side wall's horizontal force is ρ g H² W / 2 (the
+/// hydrostatic pressure on a vertical face, exact). The surface integral must give it within
+/// 1 % (its Neumann extrapolation is exact for the linear field); the pair forces summed over
+/// all five solids must give the water's weight and no horizontal force, within 1 %. Per
+/// solid the pair forces are not asserted: at a junction of two solids the water's pairs
+/// with the other solid's wall particles carry part of this face's load (measured 2026-12-17:
+/// the side walls 0.897 of ρgH²W/2 in 3D, three junctions a face, 0.971 in 2D, one;
+/// VALIDATION.md, "Forces at junctions").
+#[test]
+fn side_walls_of_a_still_tank_as_separate_solids() {
+    let text = "version: 1
+case: side_walls_3d
+dimension: 3
+fluid:
+  regions: [ { min: [0.0, 0.0, 0.0], max: [0.3, 0.3, 0.2] } ]
+walls:
+  - { name: floor, box: { min: [-0.1, -0.1, -0.1], max: [0.4, 0.4, 0.0] } }
+  - { name: left, box: { min: [-0.1, 0.0, 0.0], max: [0.0, 0.3, 0.35] } }
+  - { name: right, box: { min: [0.3, 0.0, 0.0], max: [0.4, 0.3, 0.35] } }
+  - { name: front, box: { min: [-0.1, -0.1, 0.0], max: [0.4, 0.0, 0.35] } }
+  - { name: back, box: { min: [-0.1, 0.3, 0.0], max: [0.4, 0.4, 0.35] } }
+domain: { min: [-0.2, -0.2, -0.2], max: [0.5, 0.5, 0.5] }
+resolution: { d0: 0.025, h_over_d0: 1.3 }
+simulate: { end_time: 0.3, beta: 0.8, alpha: 0.1 }
+";
+    let path = std::path::Path::new("side_walls_3d.yaml");
+    let case = washout::config::load_case_text(text, path, &[]).unwrap();
+    let mut sim = Simulation::<3>::new(&case).unwrap();
+    while sim.state.time < case.simulate.end_time {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+    }
+    let (rho, g, h, w) = (case.fluid.density, case.fluid.gravity, 0.2, 0.3);
+    let face = 0.5 * rho * g * h * h * w;
+    let weight = rho * g * 0.3 * 0.3 * h;
+    let f = sim.body_forces();
+    // Outward normal of each side wall's face, into the water: the water pushes along −n.
+    for (k, axis, sign) in [(1, 0, 1.0), (2, 0, -1.0), (3, 1, 1.0), (4, 1, -1.0)] {
+        let pushed = -sign * f[k].surface[axis];
+        eprintln!(
+            "{}: surface {:.4}, pair {:.4} of ρgH²W/2 = {face:.3} N",
+            case.wall_names[k],
+            pushed / face,
+            -sign * f[k].pair.total()[axis] / face
+        );
+        assert!((pushed / face - 1.0).abs() < 0.01, "{}", case.wall_names[k]);
+    }
+    let total = f
+        .iter()
+        .fold(nalgebra::Vector3::zeros(), |s, b| s + b.pair.total());
+    eprintln!("pair forces over all solids: {total:?} (weight {weight:.3} N)");
+    assert!((-total[2] / weight - 1.0).abs() < 0.01, "{total:?}");
+    assert!(
+        total[0].abs().max(total[1].abs()) < 0.01 * weight,
+        "{total:?}"
+    );
+}
