@@ -168,34 +168,34 @@ fn time_steps<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Option<(f
 }
 
 /// A step of `sim`'s scene timed as [`time_steps`] does, on `sim` itself up to
-/// `cap` particles and above them on the case rebuilt at a coarser d₀ holding about `cap`,
-/// scaled back: (wall time of a step, solve iterations of a step, steps timed, d₀ and
-/// particles timed).
+/// [`COARSE_SLACK`] × `cap` particles and above them on the case rebuilt at a coarser d₀
+/// holding about `cap`, scaled back: (wall time of a step, solve iterations of a step, steps
+/// timed, d₀ and particles timed).
 fn time_scene<const D: usize>(
     case: &Case,
     sim: &mut Simulation<D>,
     particles: usize,
     cap: usize,
 ) -> Option<(f64, f64, usize, f64, usize)> {
-    if particles <= cap {
+    if particles as f64 <= COARSE_SLACK * cap as f64 {
         let (seconds, iterations, steps) = time_steps(case, sim)?;
         return Some((seconds, iterations, steps, sim.par.d0, particles));
     }
     // Walls thin out more slowly than the water (a shell over a volume), so the first
-    // coarsening can leave more than the cap: coarsen again, at most twice.
+    // coarsening can leave more than the slack allows: coarsen again, at most twice.
     let mut coarse = case.clone();
     let mut n = particles;
-    let mut small = None;
-    for _ in 0..3 {
-        if n as f64 <= COARSE_SLACK * cap as f64 {
+    let mut small;
+    let mut builds = 0;
+    loop {
+        coarse.resolution.d0 *= (n as f64 / cap as f64).powf(1.0 / D as f64);
+        small = Simulation::<D>::new(&coarse).ok()?;
+        n = small.state.fluid.len() + small.state.walls.len();
+        builds += 1;
+        if n as f64 <= COARSE_SLACK * cap as f64 || builds == 3 {
             break;
         }
-        coarse.resolution.d0 *= (n as f64 / cap as f64).powf(1.0 / D as f64);
-        let built = Simulation::<D>::new(&coarse).ok()?;
-        n = built.state.fluid.len() + built.state.walls.len();
-        small = Some(built);
     }
-    let mut small = small?;
     let (seconds, iterations, steps) = time_steps(&coarse, &mut small)?;
     let ratio = particles as f64 / n as f64;
     let fine_iterations = iterations * ratio.powf(1.0 / D as f64);
@@ -316,7 +316,8 @@ mod tests {
 
     /// Above the cap the steps are timed on the same case at a coarser d₀ holding about cap
     /// particles (at most 25 % over it, and not under half of it), and the estimate
-    /// keeps the full scene's particles, Δt and steps, which do not depend on the timing.
+    /// keeps the full scene's particles, Δt and steps, which do not depend on the timing; a
+    /// scene within the slack over the cap is timed as it is.
     #[test]
     fn a_scene_over_the_cap_is_timed_coarser_and_scaled() {
         let (case, mut full) = dam_break();
@@ -335,5 +336,10 @@ mod tests {
             (whole.particles, whole.steps, whole.dt)
         );
         assert!(coarse.step_seconds > 0.0 && coarse.wall_seconds.is_finite());
+        // Over the cap but within its slack: timed as it is, not left untimed.
+        let (case, mut near) = dam_break();
+        let within = estimate_timing_at_most(&case, &mut near, whole.particles * 9 / 10);
+        assert!(within.timed_steps > 0, "{within:?}");
+        assert_eq!(within.timed_particles, within.particles);
     }
 }

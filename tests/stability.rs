@@ -19,6 +19,8 @@ use std::process::{Command, Output};
 use washout::io::{read_csv, read_pvd, read_vtu};
 
 const LIMIT: f64 = 0.0024;
+/// The smoothing length at d₀ = 0.04 (h/d₀ = 1.5) [m].
+const H: f64 = 0.06;
 
 struct Run {
     out: Output,
@@ -69,12 +71,13 @@ fn checked_rows(run: &Run) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
-fn finishes(run: &Run) -> Vec<Vec<f64>> {
+/// The run's solver.csv (header, rows), all finite, after it finished.
+fn finishes(run: &Run) -> (Vec<String>, Vec<Vec<f64>>) {
     assert!(run.out.status.success(), "{}", stderr(run));
     let (header, rows) = checked_rows(run);
     let t = common::column(&header, &rows, "t");
     assert!(*t.last().unwrap() >= 0.75 - 1e-9);
-    rows
+    (header, rows)
 }
 
 /// Exit 3 with `event`, and the Courant number Δt·U_max/h of every step taken.
@@ -91,7 +94,7 @@ fn stops(run: &Run, event: &str) -> (String, Vec<f64>) {
         common::column(&header, &rows, "dt"),
         common::column(&header, &rows, "u_max"),
     );
-    let courant = dt.iter().zip(&u).map(|(dt, u)| dt * u / 0.06).collect();
+    let courant = dt.iter().zip(&u).map(|(dt, u)| dt * u / H).collect();
     (msg, courant)
 }
 
@@ -121,7 +124,7 @@ fn out_dir(run: &Run) -> &Path {
 fn adaptive_time_step_holds_at_one_and_two_times_the_cfl_limit() {
     for (cfl, tag) in [(0.25, "stab-cfl1"), (0.5, "stab-cfl2")] {
         let run = dam_break(tag, &format!("simulate.time_step.cfl={cfl}"));
-        let rows = finishes(&run);
+        let (_, rows) = finishes(&run);
         eprintln!("cfl = {cfl}: {} steps", rows.len());
         std::fs::remove_dir_all(out_dir(&run)).ok();
     }
@@ -135,8 +138,7 @@ fn adaptive_time_step_holds_at_one_and_two_times_the_cfl_limit() {
 #[test]
 fn adaptive_time_step_at_four_times_the_cfl_limit_holds_through_the_impact() {
     let run = dam_break("stab-cfl4", "simulate.time_step.cfl=1.0");
-    let rows = finishes(&run);
-    let (header, _) = read_csv(&run.stage.join("solver.csv")).unwrap();
+    let (header, rows) = finishes(&run);
     let (limit, u) = (
         common::column(&header, &rows, "dt_limit"),
         common::column(&header, &rows, "u_max"),
@@ -144,7 +146,7 @@ fn adaptive_time_step_at_four_times_the_cfl_limit_holds_through_the_impact() {
     let by_force = limit
         .iter()
         .zip(&u)
-        .filter(|(dt, u)| **dt < 0.99 * 1.0 * 0.06 / **u)
+        .filter(|(dt, u)| **dt < 0.99 * 1.0 * H / **u)
         .count();
     eprintln!(
         "cfl = 1: {} steps, {by_force} set by the force limit",
