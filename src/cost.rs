@@ -261,9 +261,8 @@ fn estimate_timing_at_most<const D: usize>(
         + fluid_bytes * (nf as f64 + inflow_particles)
         + wall_bytes * sim.state.walls.len() as f64)
         / 1e6;
-    // The run's mean particle count: an inflow's particles grow linearly with time.
+    // The run's mean water particle count: an inflow's particles grow linearly with time.
     let mean_fluid = nf as f64 + 0.5 * inflow_particles;
-    let mean_particles = particles as f64 + 0.5 * inflow_particles;
     let (step_seconds, timed_iterations, timed_steps, timed_d0, timed_particles) =
         time_scene(case, sim, particles, cap).unwrap_or((
             particles as f64 * BASE * 1e-6,
@@ -279,8 +278,13 @@ fn estimate_timing_at_most<const D: usize>(
     } else {
         timed_iterations
     };
-    let growth = mean_particles * (BASE + PER_ITERATION * iterations)
-        / (particles as f64 * (BASE + PER_ITERATION * timed_iterations));
+    // A step's work is in the rows of the water and of the walls it wets (a dry wall's row is
+    // p = 0 alone, and no fluid pair loops over it): an inflow's water wets new bed as it
+    // spreads, so the work grows as the water, not as all the particles. surge_washout_3d's
+    // steps grew 3.6x from the start (19 500 to 57 700 water particles beside 74 462 walls,
+    // 1.17x the iterations' cost); counting every wall as well had its wall time at 0.40.
+    let growth = mean_fluid * (BASE + PER_ITERATION * iterations)
+        / (nf.max(1) as f64 * (BASE + PER_ITERATION * timed_iterations));
     Estimate {
         particles,
         free_face,

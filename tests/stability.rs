@@ -4,8 +4,8 @@
 //! 0.04 it holds to 0.95 s). Ended at 0.68 s, the 2× fixed Δt reached its stop at its last
 //! step or not at all, a knife-edge that the wall-contact change of 2026-12-17 tipped. The CFL limit of the issue is the
 //! adaptive Δt's, 0.25 h/U with U = √(2 g H) = 6.26 m/s, the column's free-fall speed: 2.4 ms.
-//! - Adaptive Δt at 1×, 2× and 4× that limit (`cfl` 0.25, 0.5 and 1, the largest the config
-//!   accepts) must finish: at 4× the force limit on the whole acceleration holds the impact.
+//! - Adaptive Δt at 1×, 2×, 4× and 5× that limit (`cfl` 0.25, 0.5, 1 and 1.25) must finish:
+//!   from 4× on the force limit on the whole acceleration holds the impact.
 //! - A fixed Δt at 1× finishes; at 2× and 5× the run must stop with a message that names
 //!   `simulate.time_step.fixed`, before a step whose Courant number Δt·U_max/h exceeds 1, the
 //!   value where the measured runs broke (`FIXED_DT_COURANT_BREAK`, VALIDATION.md).
@@ -130,30 +130,32 @@ fn adaptive_time_step_holds_at_one_and_two_times_the_cfl_limit() {
     }
 }
 
-/// At cfl = 1 (4×, the largest the config accepts) the impact's pressure accelerates the
-/// splash faster than the Courant limit follows: before the force limit took the whole
-/// acceleration (pressure included, DESIGN §2) this run blew up at the impact (t = 0.672 s,
-/// density error 0.63). Now the force limit sets Δt there and the run must finish, with at
-/// least one step taken below the Courant limit of its own U_max.
+/// At cfl = 1 and 1.25 (4× and 5×) the impact's pressure accelerates the splash faster than
+/// the Courant limit follows: before the force limit took the whole acceleration (pressure
+/// included, DESIGN §2) the 4× run blew up at the impact (t = 0.672 s, density error 0.63).
+/// Now the force limit sets Δt there and both runs must finish, with at least one step taken
+/// below the Courant limit of its own U_max.
 #[test]
-fn adaptive_time_step_at_four_times_the_cfl_limit_holds_through_the_impact() {
-    let run = dam_break("stab-cfl4", "simulate.time_step.cfl=1.0");
-    let (header, rows) = finishes(&run);
-    let (limit, u) = (
-        common::column(&header, &rows, "dt_limit"),
-        common::column(&header, &rows, "u_max"),
-    );
-    let by_force = limit
-        .iter()
-        .zip(&u)
-        .filter(|(dt, u)| **dt < 0.99 * 1.0 * H / **u)
-        .count();
-    eprintln!(
-        "cfl = 1: {} steps, {by_force} set by the force limit",
-        rows.len()
-    );
-    assert!(by_force > 0);
-    std::fs::remove_dir_all(out_dir(&run)).ok();
+fn adaptive_time_step_at_four_and_five_times_the_cfl_limit_holds_through_the_impact() {
+    for (cfl, tag) in [(1.0, "stab-cfl4"), (1.25, "stab-cfl5")] {
+        let run = dam_break(tag, &format!("simulate.time_step.cfl={cfl}"));
+        let (header, rows) = finishes(&run);
+        let (limit, u) = (
+            common::column(&header, &rows, "dt_limit"),
+            common::column(&header, &rows, "u_max"),
+        );
+        let by_force = limit
+            .iter()
+            .zip(&u)
+            .filter(|(dt, u)| **dt < 0.99 * cfl * H / **u)
+            .count();
+        eprintln!(
+            "cfl = {cfl}: {} steps, {by_force} set by the force limit",
+            rows.len()
+        );
+        assert!(by_force > 0);
+        std::fs::remove_dir_all(out_dir(&run)).ok();
+    }
 }
 
 #[test]

@@ -161,7 +161,11 @@ fn time_step(raw: &raw::TimeStep, path: &YamlPath) -> Checked<model::TimeStep> {
         real_or(num, default, &path.key(key), range, Unit::Plain)
     };
     Ok(model::TimeStep {
-        cfl: plain(raw.cfl.as_ref(), 0.25, "cfl", Range::left_open(0.0, 1.0))?,
+        // Up to 2: a step of Courant number 2 moves a particle by the kernel's support radius
+        // 2h, past every neighbour its lists were built with. From cfl ≈ 1 on the force limit
+        // on the whole acceleration sets Δt instead (the dam break and the inflow channel take
+        // the same steps at 1, 1.25, 2 and 4; VALIDATION.md, "Stability at the extremes").
+        cfl: plain(raw.cfl.as_ref(), 0.25, "cfl", Range::left_open(0.0, 2.0))?,
         viscous: plain(
             raw.viscous.as_ref(),
             0.125,

@@ -15,7 +15,7 @@ use super::{
 };
 use crate::boundary;
 use crate::config::model::Turbulence;
-use crate::linalg::{bicgstab, CsrMatrix, SolveOptions};
+use crate::linalg::{bicgstab_reusing, CsrMatrix, Preconditioners, SolveOptions};
 use crate::Vector;
 use rayon::prelude::*;
 use std::time::Instant;
@@ -129,7 +129,9 @@ pub fn step<const D: usize>(
         preconditioner: par.solver.preconditioner,
     };
     let mut rhs = rhs;
-    let mut solve = bicgstab(&a, &rhs, &mut p, &options);
+    // The coupling's δp solves below have the same matrix: its factorisation is built once.
+    let mut preconditioners = Preconditioners::default();
+    let mut solve = bicgstab_reusing(&a, &rhs, &mut p, &options, &mut preconditioners);
     let mut iterations = solve.iterations;
     let mut loads = Vec::new();
     let mut sub_iterations = 0;
@@ -184,7 +186,7 @@ pub fn step<const D: usize>(
                 rhs[nf + w] = row.1;
             }
             let mut dp = vec![0.0; rhs.len()];
-            solve = bicgstab(&a, &delta, &mut dp, &options);
+            solve = bicgstab_reusing(&a, &delta, &mut dp, &options, &mut preconditioners);
             for (p, d) in p.iter_mut().zip(&dp) {
                 *p += d;
             }

@@ -138,6 +138,43 @@ fn has_non_finite(v: &[f64]) -> bool {
 ///
 /// Panics if A is not square or the vector lengths differ from its order.
 pub fn bicgstab(a: &CsrMatrix, b: &[f64], x: &mut [f64], opts: &SolveOptions) -> SolveReport {
+    bicgstab_reusing(a, b, x, opts, &mut Preconditioners::default())
+}
+
+/// The preconditioners built for one matrix, kept for the next solve with it. The coupling's
+/// δp solves of a step share the step's matrix, and building ILU(0) is O(nnz × row length),
+/// serial: on surge_washout_3d (74 k wall, 20–66 k fluid rows, 115 neighbours) it was about
+/// 2 s of a 2.7 s solve, paid again by each of the 3–4 solves a step of a moving girder.
+#[derive(Default)]
+pub struct Preconditioners {
+    built: Vec<(PreconditionerKind, Preconditioner, usize)>,
+}
+
+impl Preconditioners {
+    /// The preconditioner of `kind` for `a` (the matrix of every call) and its count of zero
+    /// diagonal rows, built at the first call for that kind.
+    fn get(&mut self, a: &CsrMatrix, kind: PreconditionerKind) -> (&Preconditioner, usize) {
+        let k = match self.built.iter().position(|b| b.0 == kind) {
+            Some(k) => k,
+            None => {
+                let (p, zero) = Preconditioner::build(a, kind);
+                self.built.push((kind, p, zero));
+                self.built.len() - 1
+            }
+        };
+        (&self.built[k].1, self.built[k].2)
+    }
+}
+
+/// [`bicgstab`] with the preconditioners of earlier solves of the same matrix `a`: the same
+/// result, bit for bit, without building them again. `cache` must only ever have seen `a`.
+pub fn bicgstab_reusing(
+    a: &CsrMatrix,
+    b: &[f64],
+    x: &mut [f64],
+    opts: &SolveOptions,
+    cache: &mut Preconditioners,
+) -> SolveReport {
     let n = a.n_rows();
     assert_eq!(a.n_cols(), n, "bicgstab: matrix is not square");
     assert_eq!(b.len(), n, "bicgstab: b has the wrong length");
@@ -195,7 +232,7 @@ pub fn bicgstab(a: &CsrMatrix, b: &[f64], x: &mut [f64], opts: &SolveOptions) ->
     } else {
         opts.preconditioner
     };
-    let (precond, zero_diagonal_rows) = Preconditioner::build(a, kind);
+    let (precond, zero_diagonal_rows) = cache.get(a, kind);
 
     'restart: loop {
         if r_norm <= threshold {
@@ -455,6 +492,31 @@ mod tests {
             warm_report.iterations < cold_report.iterations,
             "{warm_report:?} vs {cold_report:?}"
         );
+    }
+
+    /// Solves sharing one cache give what fresh solves give, bit for bit, with the ILU(0)
+    /// factor built once (the coupling's δp solves of a step).
+    #[test]
+    fn reused_preconditioners_give_the_fresh_solves_results() {
+        let a = wall_poisson_2d(30);
+        let opts = SolveOptions {
+            preconditioner: PreconditionerKind::Ilu0,
+            ..TIGHT
+        };
+        let mut cache = Preconditioners::default();
+        for shift in [0.0, 0.3, 1.7] {
+            let b: Vec<f64> = (0..a.n_rows())
+                .map(|k| ((k as f64) * 0.07 + shift).sin())
+                .collect();
+            let (mut fresh, mut reused) = (vec![0.0; b.len()], vec![0.0; b.len()]);
+            let r1 = bicgstab(&a, &b, &mut fresh, &opts);
+            let r2 = bicgstab_reusing(&a, &b, &mut reused, &opts, &mut cache);
+            assert!(r1.converged, "{r1:?}");
+            assert_eq!(r1, r2);
+            assert_eq!(fresh, reused);
+        }
+        assert_eq!(cache.built.len(), 1);
+        assert!(matches!(cache.built[0].1, Preconditioner::Ilu0 { .. }));
     }
 
     #[test]

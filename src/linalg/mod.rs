@@ -10,7 +10,7 @@ pub mod csr;
 pub mod precond;
 pub mod small;
 
-pub use bicgstab::{bicgstab, SolveOptions, SolveReport};
+pub use bicgstab::{bicgstab, bicgstab_reusing, Preconditioners, SolveOptions, SolveReport};
 pub use csr::CsrMatrix;
 pub use precond::{Preconditioner, PreconditionerKind};
 

@@ -98,7 +98,17 @@ fn ilu0(a: &CsrMatrix) -> Option<Preconditioner> {
         vals.extend_from_slice(v);
         row_ptr.push(cols.len());
     }
+    // Where each column of row i sits in `vals` (NONE elsewhere): row k of U is subtracted by
+    // look-up instead of a merge of the two rows (Saad's work array jw). The same updates in
+    // the same order, but a row of the 3D PPE holds ~115 entries, and the merge visited both
+    // rows for each of its ~57 k: the 3D bore's solve phase took 1.37x as long (BENCHMARKS.md).
+    const NONE: usize = usize::MAX;
+    let mut at = vec![NONE; n];
     for i in 0..n {
+        let row = row_ptr[i]..row_ptr[i + 1];
+        for p in row.clone() {
+            at[cols[p]] = p;
+        }
         for kk in row_ptr[i]..diag[i] {
             let k = cols[kk];
             let pivot = vals[diag[k]];
@@ -108,18 +118,15 @@ fn ilu0(a: &CsrMatrix) -> Option<Preconditioner> {
             vals[kk] /= pivot;
             let lik = vals[kk];
             // Row i, columns after k, minus l_ik times row k of U, on row i's pattern only.
-            let (mut p, mut q) = (kk + 1, diag[k] + 1);
-            while p < row_ptr[i + 1] && q < row_ptr[k + 1] {
-                match cols[p].cmp(&cols[q]) {
-                    std::cmp::Ordering::Equal => {
-                        vals[p] -= lik * vals[q];
-                        p += 1;
-                        q += 1;
-                    }
-                    std::cmp::Ordering::Less => p += 1,
-                    std::cmp::Ordering::Greater => q += 1,
+            for q in diag[k] + 1..row_ptr[k + 1] {
+                let p = at[cols[q]];
+                if p != NONE {
+                    vals[p] -= lik * vals[q];
                 }
             }
+        }
+        for p in row {
+            at[cols[p]] = NONE;
         }
         if vals[diag[i]] == 0.0 || !vals[diag[i]].is_finite() {
             return None;
@@ -136,6 +143,66 @@ fn ilu0(a: &CsrMatrix) -> Option<Preconditioner> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// ILU(0) by its definition on a dense copy (IKJ, updates only where A has an entry)
+    /// against the sparse factor, bit for bit, on a scattered non-symmetric pattern.
+    #[test]
+    fn ilu0_matches_the_dense_definition_on_a_scattered_pattern() {
+        let n = 60;
+        let entry = |i: usize, j: usize| -> Option<f64> {
+            let h = (i * 7919 + j * 104_729) % 97;
+            if i == j {
+                Some(20.0 + (i % 5) as f64)
+            } else if h < 12 {
+                Some(-1.0 - (h as f64) / 10.0)
+            } else {
+                None
+            }
+        };
+        let rows: Vec<Vec<(u32, f64)>> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .filter_map(|j| entry(i, j).map(|v| (j as u32, v)))
+                    .collect()
+            })
+            .collect();
+        let a = CsrMatrix::from_rows(n, rows);
+        let mut d: Vec<Vec<f64>> = (0..n)
+            .map(|i| (0..n).map(|j| entry(i, j).unwrap_or(0.0)).collect())
+            .collect();
+        for i in 1..n {
+            for k in 0..i {
+                if entry(i, k).is_none() {
+                    continue;
+                }
+                d[i][k] /= d[k][k];
+                for j in k + 1..n {
+                    if entry(i, j).is_some() {
+                        d[i][j] -= d[i][k] * d[k][j];
+                    }
+                }
+            }
+        }
+        let Some(Preconditioner::Ilu0 {
+            row_ptr,
+            cols,
+            vals,
+            ..
+        }) = ilu0(&a)
+        else {
+            panic!("no ILU(0)");
+        };
+        assert!(
+            vals.len() > 3 * n,
+            "pattern too sparse to test: {}",
+            vals.len()
+        );
+        for i in 0..n {
+            for p in row_ptr[i]..row_ptr[i + 1] {
+                assert_eq!(vals[p], d[i][cols[p]], "({i}, {})", cols[p]);
+            }
+        }
+    }
 
     /// On a tridiagonal matrix ILU(0) is the exact LU: M⁻¹ A x = x.
     #[test]
