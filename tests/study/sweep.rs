@@ -130,7 +130,7 @@ fn bad_sweep_keys_and_values_are_refused_naming_the_key() {
         ),
         (
             vec!["--sweep", "simulate.time_step.cfl=0.5,fast"],
-            "simulate.time_step.cfl: expected a number in (0, 1], got \"fast\"",
+            "simulate.time_step.cfl: expected a number in (0, 2], got \"fast\"",
         ),
         (
             vec!["--sweep", "resolution.kernel=wendland_c2,gauss"],
