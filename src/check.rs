@@ -21,7 +21,7 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     let par = &sim.par;
     let mut out = format!(
         "{}: {}D, d0 = {} m, h = {:.4} m ({:?})\n  particles: {nf} fluid + {nw} wall ({} lattice points carved out by solids)\n  \
-         neighbours per fluid particle: {:.1}\n  estimated Δt ≈ {:.3e} s at U ≈ {:.2} m/s (the initial speed and the free fall over a {:.3} m free face) → about {} steps to t = {} s\n  \
+         neighbours per fluid particle: {:.1}\n  estimated Δt ≈ {:.3e} s at U ≈ {:.2} m/s (the initial speed and the free fall over a {:.3} m free face, at most g t) → about {} steps to t = {} s\n  \
          estimated cost: about {:.0} pressure-solve iterations a step, {} of wall time on {threads} thread{} ({}), {:.0} MB of memory",
         case.path.display(),
         D,

@@ -60,7 +60,8 @@ pub struct Estimate {
     pub inflow_made: f64,
     pub inflow_particles: f64,
     /// The speed the Δt limit is taken at: the initial velocity plus the free fall over the
-    /// tallest lateral free face of the water (zero for water at rest against walls).
+    /// tallest lateral free face of the water (zero for water at rest against walls) or a PMS
+    /// body's fall, whichever is faster, neither above g × the end time.
     pub speed: f64,
     pub dt: f64,
     pub steps: f64,
@@ -237,8 +238,11 @@ fn estimate_timing_at_most<const D: usize>(
         _ => inflow_made,
     };
     let free_face = free_face_height(sim);
-    let speed = (sim.state.fluid.max_speed().max(inflow) + (2.0 * g * free_face).sqrt())
-        .max(pms_body_speed(sim, g));
+    // A fall lasts at most the run: within t = T nothing falls faster than g T (a 0.02 s run
+    // of girder_real_voxelize_3d's 1 m block was estimated at 8 steps against the 2 it took).
+    let fall = |u: f64| u.min(g * end_time);
+    let speed = sim.state.fluid.max_speed().max(inflow)
+        + fall((2.0 * g * free_face).sqrt()).max(fall(pms_body_speed(sim, g)));
     let dt = par
         .time_step
         .fixed
@@ -316,6 +320,21 @@ mod tests {
         let case = crate::config::load_case(&path, &[set]).unwrap();
         let sim = Simulation::<2>::new(&case).unwrap();
         (case, sim)
+    }
+
+    /// A run shorter than its fall: the column's free fall over its 2 m face would reach
+    /// 6.26 m/s, but in 0.02 s nothing falls faster than 0.196 m/s, so Δt is the case's
+    /// Δt_max (0.01 s) and the estimate is the 2 steps the run takes.
+    #[test]
+    fn a_short_run_is_estimated_at_the_speed_its_fall_reaches() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/dam_break_2d.yaml");
+        let sets = ["resolution.d0=0.04", "simulate.end_time=0.02"]
+            .map(|s| crate::config::parse_override(s).unwrap());
+        let case = crate::config::load_case(&path, &sets).unwrap();
+        let mut sim = Simulation::<2>::new(&case).unwrap();
+        let e = estimate(&case, &mut sim);
+        assert!((e.speed - 9.81 * 0.02).abs() < 1e-12, "{e:?}");
+        assert_eq!(e.steps, 2.0, "{e:?}");
     }
 
     /// Above the cap the steps are timed on the same case at a coarser d₀ holding about cap
