@@ -240,9 +240,8 @@ fn estimate_timing_at_most<const D: usize>(
     let free_face = free_face_height(sim);
     // A fall lasts at most the run: within t = T nothing falls faster than g T (a 0.02 s run
     // of girder_real_voxelize_3d's 1 m block was estimated at 8 steps against the 2 it took).
-    let fall = |u: f64| u.min(g * end_time);
-    let speed = sim.state.fluid.max_speed().max(inflow)
-        + fall((2.0 * g * free_face).sqrt()).max(fall(pms_body_speed(sim, g)));
+    let fall = (2.0 * g * free_face).sqrt().max(pms_body_speed(sim, g));
+    let speed = sim.state.fluid.max_speed().max(inflow) + fall.min(g * end_time);
     let dt = par
         .time_step
         .fixed
