@@ -1,9 +1,13 @@
 # A sinking box (issue 6): a 0.4 × 0.2 m box of density 2000 kg/m³, fully submerged in a
 # 2.4 m wide tank of water 0.4 m deep, released with its bottom 0.05 m above the floor; it
 # sinks and comes to rest on the floor (a `ground` support, Coulomb friction μ = 0.5).
-# Validates: the force-based coupling with a support (DESIGN §2): at rest the floor carries
-# the submerged weight (ρ_s − ρ_w) g V = 784.8 N/m within 1 % (tests/floating.rs).
-# Reference: Archimedes.
+# Validates: the force-based coupling with a support (DESIGN §2) and the deletion of the
+# water squeezed out of the closing gap under it (isph::contact::SQUEEZE_GAP): it reaches the
+# floor and rests there, level and still, and the water's vertical load at rest lies between
+# no water under it (−p_top A) and the buoyancy ρ_w g V (tests/coupling.rs, at d0 = 0.02).
+# The floor does not carry the submerged weight (ρ_s − ρ_w) g V alone: the lattice cannot
+# keep the film that lets the water's pressure under a resting body.
+# Reference: Archimedes (the two limits of the load at rest); free fall (the earliest arrival).
 version: 1
 case: sinking_box_2d
 dimension: 2

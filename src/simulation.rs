@@ -89,6 +89,7 @@ impl<const D: usize> Simulation<D> {
             bodies,
             flow,
             pressure_accel: Vec::new(),
+            squeezed: Vec::new(),
         };
         let solids = Solids::from_config(&case.walls, &case.bodies);
         Ok(Simulation {
@@ -108,6 +109,8 @@ impl<const D: usize> Simulation<D> {
             let order = neighbors::cell_order(&self.state.fluid.pos, self.par.radius);
             self.state.fluid.permute(&order);
         }
+        self.coupling
+            .find_touches(&mut self.state.bodies, self.state.dt);
         let (report, mut loads) = if self.coupling.force_bodies() == 0 {
             isph::step(&self.par, &mut self.state, None)?
         } else {

@@ -163,3 +163,141 @@ fn submerged_real_girder_on_its_bearings_feels_its_buoyancy() {
         assert!(moved < 1e-6, "d0 {d0}: moved {moved} m");
     }
 }
+
+/// The 2000 kg/m³ box of cases/sinking_box_2d.yaml, released 0.05 m over the floor (force-based,
+/// d₀ = 0.02: 10 particles tall), sinks and comes to rest on it (the issue's criterion). The
+/// last row of water under it has no room once the gap is under a lattice row, and is deleted
+/// (isph::contact::SQUEEZE_GAP); before that rule the box hovered 0.65 d₀ over the floor on
+/// four trapped particles (ρ 1150–1216 kg/m³) until one was pushed through the floor at
+/// t = 0.44 s. Bounds:
+/// - it reaches the floor (the `ground` contact carries load) by t = 0.5 s: no sooner than the
+///   0.14 s of a fall at (1 − ρ_w/ρ_s) g without drag or added mass; measured 0.308 s here and
+///   at d₀ = 0.01;
+/// - from 0.3 s after its arrival to t = 1.5 s the contact holds at every step, the box within
+///   0.01 d₀ of the floor and 0.02 d₀ of where it stood then, and level within 10⁻³ rad (a 2 cm
+///   rise of one corner is 0.1 rad). It rests with a stick–slip jitter: the water's horizontal
+///   load at rest has single-step spikes of ±1100 N/m (its pressure noise at the bottom
+///   corners) above the friction μN ≈ 800 N/m, each slipping it 0.1 mm (0.006 d₀) at up to
+///   1.5 cm/s; the speed bound is a quarter of its 0.2 m/s sinking speed;
+/// - the water's mean vertical load at rest lies between its two limits: −p_top A (no water
+///   under the box, the top at 0.2 m depth: −785 N/m) and the buoyancy ρ_w g V (+785 N/m);
+///   measured −58 N/m here, −505 N/m at d₀ = 0.01 (the contact seals as d₀ falls);
+/// - the water deleted from the gap is counted (flow.squeezed) and is under 1 % of the water
+///   (one row under the box: 0.6 %), and the particles left are the initial ones less it.
+#[test]
+fn sinking_box_comes_to_rest_on_the_floor() {
+    let case = common::case(
+        "sinking_box_2d.yaml",
+        &["resolution.d0=0.02", "simulate.end_time=1.5"],
+    );
+    let mut sim = Simulation::<2>::new(&case).unwrap();
+    let n0 = sim.state.fluid.len() as u64;
+    let d0 = case.resolution.d0;
+    let (g, rho_w) = (case.fluid.gravity, case.fluid.density);
+    let (width, height, depth) = (0.4, 0.2, 0.4);
+    let z_rest = 0.5 * height;
+    let limit = rho_w * g * width * height;
+    let top = -rho_w * g * (depth - height) * width;
+    let mut arrival = None;
+    let mut rest_x = None;
+    let (mut load, mut samples) = (0.0, 0);
+    while sim.state.time < case.simulate.end_time {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+        let t = sim.state.time;
+        let s = &sim.state.bodies[0];
+        let holds = s.supports[0].loaded();
+        if arrival.is_none() && holds {
+            arrival = Some(t);
+        }
+        let Some(t_arrival) = arrival else { continue };
+        if t < t_arrival + 0.3 {
+            continue;
+        }
+        let b = &s.body;
+        let tilt = b.orientation.angle();
+        let x0 = *rest_x.get_or_insert(b.position[0]);
+        assert!(holds, "t {t:.3}: the box left the floor");
+        assert!(
+            (b.position[1] - z_rest).abs() < 0.01 * d0,
+            "t {t:.3}: z {}",
+            b.position[1]
+        );
+        assert!(
+            (b.position[0] - x0).abs() < 0.02 * d0,
+            "t {t:.3}: x {} from {x0}",
+            b.position[0]
+        );
+        assert!(b.velocity.norm() < 0.05, "t {t:.3}: v {}", b.velocity);
+        assert!(tilt < 1e-3, "t {t:.3}: tilt {tilt}");
+        load += sim.loads[0].total()[1];
+        samples += 1;
+    }
+    let t_arrival = arrival.expect("the box never reached the floor");
+    let load = load / samples as f64;
+    let flow = &sim.state.flow;
+    eprintln!(
+        "on the floor at t = {t_arrival:.3} s; mean water load at rest {load:.1} N/m \
+         (limits {top:.1}, {limit:.1}) over {samples} steps; squeezed {} of {n0} particles",
+        flow.squeezed
+    );
+    assert!((0.14..0.5).contains(&t_arrival), "arrival {t_arrival}");
+    assert!(samples > 50, "{samples} steps at rest");
+    assert!((top..limit).contains(&load), "load {load}");
+    assert!(flow.squeezed * 100 < n0, "{} squeezed", flow.squeezed);
+    assert_eq!(sim.state.fluid.len() as u64, n0 - flow.squeezed);
+}
+
+/// The real girder released 0.2 m above two piers in still water (cases/girder_pier_drop_2d.yaml,
+/// PMS, d₀ = 0.2) lands on their tops and rests there: the contact support of coupling::collide
+/// with the girder's section (its outline extruded across y) against the piers' boxes. Bounds:
+/// it reaches the piers within 1 s (a fall at (1 − ρ_w/ρ_s) g without drag would take 0.26 s;
+/// measured 0.34 s), and from 0.3 s after it to 2 s its underside stays on the piers' tops
+/// (z = 9.8 m): each pier line's point (3.15 m either side of the centre) within 0.01 d₀ of
+/// its rest, the contact carrying load in at least 90 % of the steps, and the girder slower
+/// than 0.1 m/s (a tenth of its fall speed). The PMS load is noisy (12–113 kN/m against the
+/// buoyancy 31 kN/m, VALIDATION.md): a spike above the weight lifts it off for a step or two.
+/// Measured: |z − rest| ≤ 0.76 mm, |θ| ≤ 2.2·10⁻⁴ rad (the points within 1.45 mm), |v| ≤
+/// 0.051 m/s, held in 129 of 137 steps.
+#[test]
+fn girder_released_over_piers_comes_to_rest_on_them() {
+    let case = common::case("girder_pier_drop_2d.yaml", &["simulate.end_time=2.0"]);
+    let mut sim = Simulation::<2>::new(&case).unwrap();
+    let d0 = case.resolution.d0;
+    let z0 = sim.state.bodies[0].body.position[1];
+    let rest = z0 - 0.2;
+    let mut arrival = None;
+    let (mut worst, mut fastest, mut tilt): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    let (mut held, mut steps) = (0, 0);
+    while sim.state.time < case.simulate.end_time {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+        let t = sim.state.time;
+        let s = &sim.state.bodies[0];
+        if arrival.is_none() && s.supports[0].loaded() {
+            arrival = Some(t);
+        }
+        let Some(t_arrival) = arrival else { continue };
+        if t < t_arrival + 0.3 {
+            continue;
+        }
+        let b = &s.body;
+        worst = worst.max((b.position[1] - rest).abs());
+        fastest = fastest.max(b.velocity.norm());
+        tilt = tilt.max(b.angle().abs());
+        held += usize::from(s.supports[0].loaded());
+        steps += 1;
+    }
+    let t_arrival = arrival.expect("the girder never reached the piers");
+    eprintln!(
+        "on the piers at t = {t_arrival:.3} s; then |z − rest| ≤ {worst:.2e} m, |v| ≤ \
+         {fastest:.2e} m/s, |θ| ≤ {tilt:.1e} rad, held in {held} of {steps} steps"
+    );
+    assert!(t_arrival < 1.0, "arrival {t_arrival}");
+    assert!(steps > 50, "{steps} steps at rest");
+    let half_span = 3.15;
+    assert!(
+        worst + tilt * half_span < 0.01 * d0,
+        "|z − rest| {worst}, tilt {tilt}"
+    );
+    assert!(fastest < 0.1, "speed {fastest}");
+    assert!(held * 10 >= steps * 9, "held in {held} of {steps} steps");
+}

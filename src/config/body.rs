@@ -1,5 +1,6 @@
 //! `walls[i].body`: a box or mesh made a rigid body moved by the fluid (issue 6), with its
-//! density, initial velocity and supports (bearings, side stoppers, anchors, the ground).
+//! density, initial velocity and supports (bearings, side stoppers, anchors, the ground,
+//! contact with fixed walls).
 
 use super::check::{name, real, real_or, vector, Checked, Issue, Range, Unit};
 use super::model::{self, BodySupportKind};
@@ -12,6 +13,7 @@ pub fn body(
     solid: &model::Solid,
     path: &YamlPath,
     dim: usize,
+    walls: &Walls,
 ) -> Checked<model::Body> {
     let default_density = match solid {
         model::Solid::Box { .. } => None,
@@ -46,7 +48,7 @@ pub fn body(
         .supports
         .iter()
         .enumerate()
-        .map(|(k, s)| support(s, k, &path.key("supports").index(k), dim))
+        .map(|(k, s)| support(s, k, &path.key("supports").index(k), dim, walls))
         .collect::<Checked<Vec<_>>>()?;
     let mut seen = std::collections::HashSet::new();
     for (k, s) in supports.iter().enumerate() {
@@ -88,15 +90,75 @@ fn friction(num: &raw::Num, path: &YamlPath) -> Checked<f64> {
     real(num, path, Range::NON_NEGATIVE, Unit::Plain)
 }
 
+/// The case's walls, for the names a `contact` support gives.
+pub struct Walls<'a> {
+    pub names: &'a [String],
+    pub solids: &'a [model::Solid],
+    /// Whether each wall has a `body` (moves).
+    pub moving: &'a [bool],
+}
+
+/// The indices of the walls a `contact` support names: fixed boxes and meshes, each once.
+fn contact_walls(names: &[String], path: &YamlPath, walls: &Walls) -> Checked<Vec<usize>> {
+    if names.is_empty() {
+        return Err(Issue::new(
+            path,
+            "expected the names of the fixed walls the body may touch (boxes or meshes)",
+        ));
+    }
+    let mut with = Vec::new();
+    for (k, given) in names.iter().enumerate() {
+        let p = path.index(k);
+        let Some(i) = walls.names.iter().position(|n| n == given) else {
+            return Err(Issue::new(
+                &p,
+                format!(
+                    "expected one of the wall names ({}), got \"{given}\"",
+                    walls.names.join(", ")
+                ),
+            ));
+        };
+        let fixed_solid = matches!(
+            walls.solids[i],
+            model::Solid::Box { .. } | model::Solid::Mesh(_)
+        );
+        if walls.moving[i] || !fixed_solid || with.contains(&i) {
+            return Err(Issue::new(
+                &p,
+                format!(
+                    "expected a fixed box or mesh wall, named once, got \"{given}\" ({}); \
+                     a tank or plane floor is a `ground` support, a wall a `stopper`",
+                    if walls.moving[i] {
+                        "a moving body"
+                    } else if fixed_solid {
+                        "named twice"
+                    } else {
+                        "a tank or plane"
+                    }
+                ),
+            ));
+        }
+        with.push(i);
+    }
+    Ok(with)
+}
+
 fn support(
     raw: &raw::BodySupport,
     k: usize,
     path: &YamlPath,
     dim: usize,
+    walls: &Walls,
 ) -> Checked<model::BodySupport> {
     let at = |v: &raw::Vector, p: &YamlPath| vector(v, &p.key("at"), dim, Unit::Metre);
-    let kind = match (&raw.bearing, &raw.stopper, &raw.anchor, &raw.ground) {
-        (Some(b), None, None, None) => {
+    let kind = match (
+        &raw.bearing,
+        &raw.stopper,
+        &raw.anchor,
+        &raw.ground,
+        &raw.contact,
+    ) {
+        (Some(b), None, None, None, None) => {
             let p = path.key("bearing");
             BodySupportKind::Bearing {
                 at: at(&b.at, &p)?,
@@ -108,7 +170,7 @@ fn support(
                     .transpose()?,
             }
         }
-        (None, Some(s), None, None) => {
+        (None, Some(s), None, None, None) => {
             let p = path.key("stopper");
             let facing = real(&s.facing, &p.key("facing"), Range::ANY, Unit::Plain)?;
             if facing != 1.0 && facing != -1.0 {
@@ -131,7 +193,7 @@ fn support(
                 )?,
             }
         }
-        (None, None, Some(a), None) => {
+        (None, None, Some(a), None, None) => {
             let p = path.key("anchor");
             BodySupportKind::Anchor {
                 at: at(&a.at, &p)?,
@@ -143,17 +205,24 @@ fn support(
                 )?,
             }
         }
-        (None, None, None, Some(g)) => {
+        (None, None, None, Some(g), None) => {
             let p = path.key("ground");
             BodySupportKind::Ground {
                 height: real(&g.height, &p.key("height"), Range::ANY, Unit::Metre)?,
                 mu: friction(&g.mu, &p.key("mu"))?,
             }
         }
+        (None, None, None, None, Some(c)) => {
+            let p = path.key("contact");
+            BodySupportKind::Contact {
+                with: contact_walls(&c.with, &p.key("with"), walls)?,
+                mu: friction(&c.mu, &p.key("mu"))?,
+            }
+        }
         _ => {
             return Err(Issue::new(
                 path,
-                "expected exactly one of: bearing, stopper, anchor, ground",
+                "expected exactly one of: bearing, stopper, anchor, ground, contact",
             ))
         }
     };

@@ -142,6 +142,9 @@ pub enum BodySupportKind {
     Anchor { at: Vec<f64>, capacity: f64 },
     /// Every vertex of the body's outline against the floor z = height, friction μ.
     Ground { height: f64, mu: f64 },
+    /// Contact with the fixed walls `with` (indices into the case's walls: boxes and meshes)
+    /// wherever the body meets them, friction μ (coupling::collide).
+    Contact { with: Vec<usize>, mu: f64 },
 }
 
 #[derive(Debug, Clone, PartialEq)]

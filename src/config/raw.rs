@@ -143,7 +143,7 @@ pub struct Body {
     pub supports: Vec<BodySupport>,
 }
 
-/// One support item: exactly one of the four (checked by the validator).
+/// One support item: exactly one of the five (checked by the validator).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BodySupport {
@@ -152,6 +152,15 @@ pub struct BodySupport {
     pub stopper: Option<Stopper>,
     pub anchor: Option<Anchor>,
     pub ground: Option<Ground>,
+    pub contact: Option<Contact>,
+}
+
+/// Contact with fixed walls of the case (`contact: { with: [pier, bed], mu: 0.6 }`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Contact {
+    pub with: Vec<String>,
+    pub mu: Num,
 }
 
 #[derive(Debug, Deserialize)]

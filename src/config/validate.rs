@@ -50,6 +50,12 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
         .map(|(i, wall)| solid(wall, &root.key("walls").index(i), dimension, file))
         .collect::<Checked<Vec<_>>>()?;
     let wall_names = wall_names(&raw.walls, &root.key("walls"))?;
+    let moving: Vec<bool> = raw.walls.iter().map(|w| w.body.is_some()).collect();
+    let neighbours = super::body::Walls {
+        names: &wall_names,
+        solids: &walls,
+        moving: &moving,
+    };
     let bodies = raw
         .walls
         .iter()
@@ -59,7 +65,7 @@ pub fn case(raw: &raw::Case, file: &Path) -> Checked<model::Case> {
             let path = root.key("walls").index(i).key("body");
             wall.body
                 .as_ref()
-                .map(|b| super::body::body(b, solid, &path, dimension))
+                .map(|b| super::body::body(b, solid, &path, dimension, &neighbours))
                 .transpose()
         })
         .collect::<Checked<Vec<_>>>()?;

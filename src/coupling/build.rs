@@ -47,6 +47,7 @@ pub fn rigid_system_with<const D: usize>(
                 let at = v(at);
                 supports.push(Support::anchor(name, at - x0, at, *capacity));
             }
+            BodySupportKind::Contact { mu, .. } => supports.push(Support::touch(name, *mu)),
             BodySupportKind::Ground { height, mu } => {
                 for (k, corner) in outline::<D>(solid).into_iter().enumerate() {
                     supports.push(Support::contact(

@@ -14,6 +14,7 @@
 //! bodies") gives its limit for light bodies, where the added mass exceeds the body's.
 
 mod build;
+mod collide;
 mod face;
 mod mass;
 mod pms;
@@ -63,6 +64,9 @@ pub struct Coupling<const D: usize> {
     /// The fluid's position-update θ, which the bodies' poses follow too
     /// ([`RigidSystem::step_drifting`]).
     pub(crate) theta: f64,
+    /// The shapes of the bodies' `contact` supports (collide.rs).
+    pub(crate) colliders: Vec<collide::Collider>,
+    pub(crate) d0: f64,
 }
 
 impl<const D: usize> Coupling<D> {
@@ -126,7 +130,14 @@ impl<const D: usize> Coupling<D> {
         systems.extend(pms_systems);
         let mut gravity = Vector::<D>::zeros();
         gravity[D - 1] = -case.fluid.gravity;
+        let solids: Vec<usize> = links
+            .iter()
+            .map(|l| l.solid as usize)
+            .chain(pms.iter().map(|p| p.solid as usize))
+            .collect();
         let coupling = Coupling {
+            colliders: collide::colliders(case, &solids, &systems),
+            d0: case.resolution.d0,
             links,
             pms,
             surfaces,
@@ -137,6 +148,20 @@ impl<const D: usize> Coupling<D> {
             place(link, system, walls, None);
         }
         Ok((coupling, systems))
+    }
+
+    /// Sets each body's touch points for a step of `dt` from its pose (collide.rs): the
+    /// contacts of its `contact` supports with the walls it may touch.
+    pub fn find_touches(&self, systems: &mut [RigidSystem<D>], dt: f64) {
+        for s in systems.iter_mut() {
+            s.touches.clear();
+        }
+        for c in &self.colliders {
+            let s = &mut systems[c.body_index];
+            let prediction = c.prediction(&s.body, self.d0, dt);
+            let found = c.touches(&s.body, prediction);
+            s.touches.extend(found);
+        }
     }
 
     /// The number of force-coupled bodies: the first ones of `State::bodies`.

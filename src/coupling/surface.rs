@@ -29,6 +29,24 @@ fn outline_2d(solid: &Solid) -> Vec<([f64; 2], [f64; 2])> {
     }
 }
 
+/// A 2D solid's outline (x–z) extruded across y ± `half`, relative to the point `x0`: its side
+/// band, two triangles per outline segment.
+pub fn band<const D: usize>(solid: &Solid, x0: &Vector<D>, half: f64) -> RawMesh {
+    let mut mesh = RawMesh {
+        vertices: Vec::new(),
+        faces: Vec::new(),
+    };
+    for (a, b) in outline_2d(solid) {
+        let k = mesh.vertices.len() as u32;
+        for (p, y) in [(a, -half), (b, -half), (b, half), (a, half)] {
+            mesh.vertices.push([p[0] - x0[0], y, p[1] - x0[1]]);
+        }
+        mesh.faces.push([k, k + 1, k + 2]);
+        mesh.faces.push([k, k + 2, k + 3]);
+    }
+    mesh
+}
+
 /// The body-frame surface of `solid` (offsets from the centre of mass `x0`).
 pub fn body_surface<const D: usize>(solid: &Solid, x0: &Vector<D>, d0: f64) -> RawMesh {
     let mut mesh = RawMesh {
@@ -36,16 +54,7 @@ pub fn body_surface<const D: usize>(solid: &Solid, x0: &Vector<D>, d0: f64) -> R
         faces: Vec::new(),
     };
     if D == 2 {
-        let half = 0.5 * d0;
-        for (a, b) in outline_2d(solid) {
-            let k = mesh.vertices.len() as u32;
-            for (p, y) in [(a, -half), (b, -half), (b, half), (a, half)] {
-                mesh.vertices.push([p[0] - x0[0], y, p[1] - x0[1]]);
-            }
-            mesh.faces.push([k, k + 1, k + 2]);
-            mesh.faces.push([k, k + 2, k + 3]);
-        }
-        return mesh;
+        return band(solid, x0, 0.5 * d0);
     }
     // The outline's vertices (box corners with bit k set at max along axis k, or the mesh's).
     mesh.vertices = outline::<D>(solid)

@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 
 pub const MAGIC: &[u8; 8] = b"WASHCKPT";
 /// Bumped whenever the payload layout changes.
-pub const FORMAT_VERSION: u32 = 7;
+pub const FORMAT_VERSION: u32 = 8;
 pub const CODE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// Slot file names in a stage folder, newest first.

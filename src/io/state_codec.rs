@@ -205,6 +205,7 @@ pub fn encode_state<const D: usize>(w: &mut Writer, s: &State<D>) {
         bodies,
         flow,
         pressure_accel: _,
+        squeezed: _,
     } = s;
     encode_fluid(w, fluid);
     encode_walls(w, walls);
@@ -222,11 +223,13 @@ fn encode_flow(w: &mut Writer, f: &Flow) {
         travelled,
         created,
         deleted,
+        squeezed,
         next_id,
     } = f;
     w.f64(*travelled);
     w.u64(*created);
     w.u64(*deleted);
+    w.u64(*squeezed);
     w.u32(*next_id);
 }
 
@@ -235,6 +238,7 @@ fn decode_flow(r: &mut Reader) -> Read<Flow> {
         travelled: r.f64("inflow travelled distance")?,
         created: r.u64("created particle count")?,
         deleted: r.u64("deleted particle count")?,
+        squeezed: r.u64("squeezed particle count")?,
         next_id: r.u32("next particle id")?,
     })
 }
@@ -252,6 +256,7 @@ pub fn decode_state<const D: usize>(r: &mut Reader) -> Read<State<D>> {
         bodies: r.seq(8 * 20, "rigid bodies", decode_rigid)?,
         flow: decode_flow(r)?,
         pressure_accel: Vec::new(),
+        squeezed: Vec::new(),
     };
     same_length("fluid", s.fluid.len(), &[s.nu_t.len()])?;
     if let Some(&top) = s.fluid.id.iter().max() {
@@ -355,9 +360,11 @@ mod tests {
                 travelled: 0.1 / 3.0,
                 created: 12,
                 deleted: 7,
+                squeezed: 3,
                 next_id: 5,
             },
             pressure_accel: Vec::new(),
+            squeezed: Vec::new(),
         }
     }
 
@@ -380,7 +387,7 @@ mod tests {
         );
         assert_eq!(
             pin,
-            (7, 1950, 0x50e7_f6cb_fc9c_3ee1),
+            (8, 1958, 0x9755_8e25_aa28_ca52),
             "layout changed: bump FORMAT_VERSION and update this pin"
         );
     }

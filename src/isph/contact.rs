@@ -39,28 +39,70 @@ fn behind_face<const D: usize>(
     x: &mut Vector<D>,
     u: &mut Vector<D>,
 ) -> bool {
-    let nf = nb.n_fluid;
     let half = 0.5 * par.d0;
+    let Some((w, rn)) = faces_over(par, nb, walls, i, x).find(|&(w, rn)| rn < walls.dist[w]) else {
+        return false;
+    };
+    let n = walls.normal[w];
+    *x += n * (walls.dist[w] + half - rn);
+    let un = (*u - walls.wall_vel[w]).dot(&n);
+    if un < 0.0 {
+        *u -= n * un;
+    }
+    true
+}
+
+/// The wall faces fluid particle `i` at `x` lies over: its wall neighbours w in front of whose
+/// centre it is (r·n̂ ≥ 0) within the face's lateral radius, with r·n̂.
+fn faces_over<'a, const D: usize>(
+    par: &'a Params<D>,
+    nb: &'a Neighborhood<D>,
+    walls: &'a WallSet<D>,
+    i: usize,
+    x: &'a Vector<D>,
+) -> impl Iterator<Item = (usize, f64)> + 'a {
+    let nf = nb.n_fluid;
     let lateral = lateral_radius::<D>(par.d0);
-    for &j in nb.fluid.of(i) {
+    nb.fluid.of(i).iter().filter_map(move |&j| {
         let j = j as usize;
         if !nb.is_wall(j) {
-            continue;
+            return None;
         }
         let w = j - nf;
         let n = walls.normal[w];
         let r = par.periodic.displacement(x, &walls.pos[w]);
         let rn = r.dot(&n);
-        if (0.0..walls.dist[w]).contains(&rn) && (r - n * rn).norm() < lateral {
-            *x += n * (walls.dist[w] + half - rn);
-            let un = (*u - walls.wall_vel[w]).dot(&n);
-            if un < 0.0 {
-                *u -= n * un;
-            }
-            return true;
-        }
-    }
-    false
+        (rn >= 0.0 && (r - n * rn).norm() < lateral).then_some((w, rn))
+    })
+}
+
+/// The narrowest gap between two facing solid surfaces, in units of d₀, that a fluid particle
+/// is kept in. A particle needs d₀ (d₀/2 to each face, [`CONTACT_DISTANCE`]); in a narrower gap
+/// the two contacts contradict each other and the last one applied wins, pushing it into the
+/// other solid. The margin below 1 keeps a lattice row in a gap of exactly d₀ (a one-row
+/// channel) whatever the round-off.
+pub const SQUEEZE_GAP: f64 = 0.9;
+
+/// Whether the particle at `x` lies between two facing surfaces (normals more than 120° apart)
+/// closer than [`SQUEEZE_GAP`] d₀: the film under a body settling on the floor, which drains
+/// in a real flow and which the lattice cannot resolve below one particle. The sinking box at
+/// d₀ = 0.02 hovered 0.65 d₀ over the floor on four such particles (ρ ≈ 1150–1216) until one
+/// was pushed through the floor (VALIDATION.md, moving bodies).
+fn squeezed<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    i: usize,
+    x: &Vector<D>,
+) -> bool {
+    let faces: Vec<(Vector<D>, f64)> = faces_over(par, nb, walls, i, x)
+        .map(|(w, rn)| (walls.normal[w], rn - walls.dist[w]))
+        .collect();
+    faces.iter().enumerate().any(|(a, (na, ca))| {
+        faces[a + 1..]
+            .iter()
+            .any(|(nb, cb)| na.dot(nb) < -0.5 && ca + cb < SQUEEZE_GAP * par.d0)
+    })
 }
 
 /// The radius about a wall particle's normal line that its face covers: the circumradius
@@ -73,15 +115,23 @@ fn lateral_radius<const D: usize>(d0: f64) -> f64 {
 /// The closest distance between a fluid and a wall particle allowed, in units of d₀.
 pub const CONTACT_DISTANCE: f64 = 0.5;
 
-/// Applies the contact to the new positions and velocities; returns how many particles it
-/// moved (solver.csv `wall_contacts`, the penetration count).
+/// What the contact did in a step.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Contacts {
+    /// Particles it put back (solver.csv `wall_contacts`, the penetration count).
+    pub moved: usize,
+    /// Particles left in a gap narrower than [`SQUEEZE_GAP`] d₀, in the fluid set's order.
+    pub squeezed: Vec<u32>,
+}
+
+/// Applies the contact to the new positions and velocities.
 pub fn apply<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
     walls: &WallSet<D>,
     pos: &mut [Vector<D>],
     vel: &mut [Vector<D>],
-) -> usize {
+) -> Contacts {
     let nf = nb.n_fluid;
     let r_min = CONTACT_DISTANCE * par.d0;
     pos.par_iter_mut()
@@ -109,9 +159,18 @@ pub fn apply<const D: usize>(
                 moved = true;
             }
             moved |= behind_face(par, nb, walls, i, x, u);
-            usize::from(moved)
+            (usize::from(moved), squeezed(par, nb, walls, i, x))
         })
-        .sum()
+        .collect::<Vec<_>>()
+        .into_iter()
+        .enumerate()
+        .fold(Contacts::default(), |mut c, (i, (moved, squeezed))| {
+            c.moved += moved;
+            if squeezed {
+                c.squeezed.push(i as u32);
+            }
+            c
+        })
 }
 
 #[cfg(test)]
@@ -147,12 +206,49 @@ mod tests {
         assert!(nearest > CONTACT_DISTANCE * d0, "{nearest}");
         let mut pos = vec![Vector::<3>::new(x, y, -0.3 * d0)];
         let mut vel = vec![Vector::<3>::new(0.5, 0.0, -3.0)];
-        assert_eq!(apply(&par, &nb, &walls, &mut pos, &mut vel), 1);
+        assert_eq!(apply(&par, &nb, &walls, &mut pos, &mut vel).moved, 1);
         assert!(
             (pos[0] - Vector::<3>::new(x, y, 0.5 * d0)).norm() < 1e-12 * d0,
             "{}",
             pos[0]
         );
         assert_eq!(vel[0], Vector::<3>::new(0.5, 0.0, 0.0));
+    }
+
+    /// A water particle centred between a floor and a lid `gap` d₀ apart (one row of wall
+    /// particles each, d₀/2 behind its face): whether the contact reports it squeezed.
+    fn squeezed_between_plates(gap: f64) -> Vec<u32> {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let case = crate::config::load_case(&root.join("cases/hydrostatic_2d.yaml"), &[]).unwrap();
+        let par = Params::<2>::from_case(&case);
+        let d0 = par.d0;
+        let mut walls = WallSet::<2>::default();
+        for k in -6..=6 {
+            let x = k as f64 * d0;
+            walls.push(
+                Vector::<2>::new(x, -0.5 * d0),
+                Vector::<2>::y(),
+                0.5 * d0,
+                0,
+            );
+            let lid = (gap + 0.5) * d0;
+            walls.push(Vector::<2>::new(x, lid), -Vector::<2>::y(), 0.5 * d0, 1);
+        }
+        let mut fluid = FluidSet::<2>::default();
+        let x = Vector::<2>::new(0.3 * d0, 0.5 * gap * d0);
+        fluid.push(x, Vector::<2>::zeros(), 1000.0);
+        let nb = Neighborhood::for_fluid(&par, &fluid, &walls);
+        let (mut pos, mut vel) = (vec![x], vec![Vector::<2>::zeros()]);
+        apply(&par, &nb, &walls, &mut pos, &mut vel).squeezed
+    }
+
+    /// A gap of one lattice row (d₀, a row of water at rest between two walls) keeps its
+    /// particle; below [`SQUEEZE_GAP`] d₀ the particle has no room and is reported.
+    #[test]
+    fn a_particle_is_squeezed_only_in_a_gap_narrower_than_a_lattice_row() {
+        assert!(squeezed_between_plates(1.0).is_empty());
+        assert!(squeezed_between_plates(0.95).is_empty());
+        assert_eq!(squeezed_between_plates(0.85), vec![0]);
+        assert_eq!(squeezed_between_plates(0.3), vec![0]);
     }
 }

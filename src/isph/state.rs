@@ -24,4 +24,8 @@ pub struct State<const D: usize> {
     /// ∇p/ρ of each fluid particle in the last step, in the fluid set's order at its end
     /// (the pressure part of a PMS body's load, coupling::pms); not kept in checkpoints.
     pub pressure_accel: Vec<crate::Vector<D>>,
+    /// The water particles the last step left in a gap too narrow for them
+    /// (isph::contact::SQUEEZE_GAP), in the fluid set's order at its end, deleted by
+    /// scenario::flow::exchange; not kept in checkpoints.
+    pub squeezed: Vec<u32>,
 }

@@ -58,6 +58,9 @@ pub struct StepReport {
     pub dt_limit: f64,
     /// Fluid particles the wall contact put back (contact.rs): the penetration count.
     pub wall_contacts: usize,
+    /// Water particles left in a gap too narrow for them (contact::SQUEEZE_GAP), deleted at
+    /// the step's end.
+    pub squeezed: usize,
     pub times: PhaseTimes,
 }
 
@@ -223,7 +226,11 @@ pub fn step<const D: usize>(
     }));
     let mut u_new = u_new;
     st.pressure_accel = grad;
-    let wall_contacts = contact::apply(par, &nb, &st.walls, &mut pos_new, &mut u_new);
+    let contacts = contact::apply(par, &nb, &st.walls, &mut pos_new, &mut u_new);
+    let wall_contacts = contacts.moved;
+    st.squeezed = contacts.squeezed;
+    st.squeezed
+        .retain(|&i| st.fluid.body[i as usize] == crate::particles::WATER);
     if let Some(buffer) = &par.inflow {
         buffer.carry(&st.fluid.pos, dt, &mut pos_new, &mut u_new);
     }
@@ -276,6 +283,7 @@ pub fn step<const D: usize>(
         u_max,
         dt_limit,
         wall_contacts,
+        squeezed: st.squeezed.len(),
         times,
     };
     Ok((report, loads))

@@ -17,6 +17,7 @@ type Read<T> = Result<T, String>;
 
 const CONTACT: u8 = 0;
 const ANCHOR: u8 = 1;
+const TOUCH: u8 = 2;
 
 fn quaternion(w: &mut Writer, q: &UnitQuaternion<f64>) {
     vector(w, &q.quaternion().coords);
@@ -116,6 +117,10 @@ fn encode_support<const D: usize>(w: &mut Writer, s: &Support<D>) {
             vector(w, at);
             w.f64(*capacity);
         }
+        SupportKind::Touch { mu } => {
+            w.u8(TOUCH);
+            w.f64(*mu);
+        }
     }
     vector(w, force);
     w.bool(*broken);
@@ -144,6 +149,9 @@ fn decode_support<const D: usize>(r: &mut Reader) -> Read<Support<D>> {
             at: read_vector(r, "anchor position")?,
             capacity: r.f64("anchor capacity")?,
         },
+        TOUCH => SupportKind::Touch {
+            mu: r.f64("friction coefficient")?,
+        },
         k => return Err(format!("unknown support kind {k} of support {name:?}")),
     };
     Ok(Support {
@@ -167,6 +175,7 @@ pub fn encode_rigid<const D: usize>(w: &mut Writer, s: &RigidSystem<D>) {
             },
         acceleration,
         angular_acceleration,
+        touches: _,
     } = s;
     encode_body(w, body);
     w.seq(supports, encode_support);
@@ -181,8 +190,9 @@ pub fn encode_rigid<const D: usize>(w: &mut Writer, s: &RigidSystem<D>) {
 pub fn decode_rigid<const D: usize>(r: &mut Reader) -> Read<RigidSystem<D>> {
     Ok(RigidSystem {
         body: decode_body(r)?,
-        // A support takes at least its name's length, kind, point, force and flag.
-        supports: r.seq(8 + 1 + 16 * D + 1, "supports", decode_support)?,
+        // A support takes at least its name's length, kind, one number (a touch's μ), force
+        // and flag.
+        supports: r.seq(8 + 1 + 8 + 8 * D + 1, "supports", decode_support)?,
         settings: SolverSettings {
             max_iterations: r.u32("solver iterations")?,
             tolerance: r.f64("solver tolerance")?,
@@ -191,6 +201,7 @@ pub fn decode_rigid<const D: usize>(r: &mut Reader) -> Read<RigidSystem<D>> {
         },
         acceleration: read_vector(r, "body acceleration")?,
         angular_acceleration: read_vector(r, "body angular acceleration")?,
+        touches: Vec::new(),
     })
 }
 
@@ -222,6 +233,7 @@ mod tests {
                 5.0,
             ),
             Support::anchor("weak", -under, -under, 1e-3),
+            Support::touch("pier", 0.4),
         ];
         let mut s = RigidSystem::new(body, supports);
         s.body.set_angular_velocity(&Vector3::new(0.3, -1.0, 0.7));

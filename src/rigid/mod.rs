@@ -35,5 +35,5 @@ pub use codec::{decode_rigid, encode_rigid};
 pub use inertia::Inertia;
 pub use placement::Placement;
 pub use solver::{SolveReport, SolverSettings};
-pub use supports::{Plane, Seat, Support, SupportKind};
+pub use supports::{Plane, Seat, Support, SupportKind, Touch};
 pub use system::{RigidSystem, StepReport};

@@ -27,7 +27,7 @@
 
 use super::body::RigidBody;
 use super::frame::{lift, project};
-use super::supports::{Support, SupportKind};
+use super::supports::{Plane, Support, SupportKind, Touch};
 use crate::Vector;
 use nalgebra::{DMatrix, DVector, Vector3};
 
@@ -238,14 +238,61 @@ fn contact<const D: usize>(
     else {
         return None;
     };
-    let r = body.offset(point);
-    let x = body.position + r;
+    let x = body.world_point(point);
     if seat.is_some_and(|seat| !seat.holds(plane, &x)) {
         return None;
     }
+    Some(point_contact(
+        body,
+        k,
+        point,
+        plane,
+        *mu,
+        support.force * dt,
+        settings,
+        dt,
+    ))
+}
+
+/// The rows of the step's touch points of touch support `k`, from zero impulse (the points
+/// move over the body from step to step, so a point's last impulse is no guess for another).
+fn touches<const D: usize>(
+    body: &RigidBody<D>,
+    (k, support): (usize, &Support<D>),
+    touches: &[Touch<D>],
+    settings: &SolverSettings,
+    dt: f64,
+) -> Vec<Block<D>> {
+    let SupportKind::Touch { mu } = support.kind else {
+        return Vec::new();
+    };
+    touches
+        .iter()
+        .filter(|t| t.support == k)
+        .map(|t| {
+            let none = Vector::zeros();
+            point_contact(body, k, &t.point, &t.plane, mu, none, settings, dt)
+        })
+        .collect()
+}
+
+/// The normal and friction rows of the body-frame `point` against `plane` for support `k`,
+/// warm-started from the impulse `last`.
+#[allow(clippy::too_many_arguments)]
+fn point_contact<const D: usize>(
+    body: &RigidBody<D>,
+    k: usize,
+    point: &Vector<D>,
+    plane: &Plane<D>,
+    mu: f64,
+    last: Vector<D>,
+    settings: &SolverSettings,
+    dt: f64,
+) -> Block<D> {
+    let r = body.offset(point);
+    let x = body.position + r;
     let gap = plane.gap(&x);
     let removed = settings.correction(gap, if gap > 0.0 { 1.0 } else { settings.baumgarte });
-    let last = support.force * dt;
     let mut normal = Row::new(body, k, r, plane.normal);
     normal.target = -removed / dt;
     normal.lambda = last.dot(&plane.normal).max(0.0);
@@ -272,11 +319,11 @@ fn contact<const D: usize>(
     for (t, l) in tangents.iter_mut().zip(start) {
         t.lambda = l * scale;
     }
-    Some(Block::Contact {
+    Block::Contact {
         normal,
         tangents,
-        mu: *mu,
-    })
+        mu,
+    }
 }
 
 /// The rows of every intact anchor in one block, from zero impulse; None without anchors.
@@ -338,11 +385,13 @@ fn converge<const D: usize>(
     residual
 }
 
-/// Solves the reactions of the intact supports for the body's current (kicked) velocities,
-/// applies them to the body and stores each support's mean force over `dt`.
+/// Solves the reactions of the intact supports (a touch support at its `touch_points` of the
+/// step) for the body's current (kicked) velocities, applies them to the body and stores each
+/// support's mean force over `dt`.
 pub fn solve<const D: usize>(
     body: &mut RigidBody<D>,
     supports: &mut [Support<D>],
+    touch_points: &[Touch<D>],
     settings: &SolverSettings,
     dt: f64,
 ) -> SolveReport {
@@ -355,6 +404,9 @@ pub fn solve<const D: usize>(
         .iter()
         .filter_map(|&s| contact(body, s, settings, dt))
         .collect();
+    for &s in &intact {
+        contacts.extend(touches(body, s, touch_points, settings, dt));
+    }
     let mut anchors = anchors(body, &intact, settings, dt);
     for row in contacts.iter().flat_map(Block::rows) {
         body.apply_impulse(&row.r, &row.impulse());

@@ -6,6 +6,9 @@
 //!   plane may be bounded to a seat, off which a sliding girder falls.
 //! - Anchors hold a body point at a fixed world point in tension and shear while the force
 //!   they carry stays within their capacity, and break for good when it does not.
+//! - A touch is contact with fixed solids (piers, abutments, the bed) wherever the body meets
+//!   them: its points and planes change with the pose, so the coupling finds them each step
+//!   ([`Touch`], coupling::collide) and each acts as a one-sided contact with friction μ.
 //!
 //! Reactions are solved as impulses at the velocity level ([`super::solver`]); each support
 //! keeps the mean force of its last step, which is both its report and the solver's warm start.
@@ -90,6 +93,18 @@ pub enum SupportKind<const D: usize> {
         at: Vector<D>,
         capacity: f64,
     },
+    /// Contact with fixed solids at the step's [`Touch`] points, friction coefficient `mu`.
+    Touch { mu: f64 },
+}
+
+/// One contact point of a [`SupportKind::Touch`] support for one step: the body-frame `point`
+/// may not cross the fixed solid's tangent `plane` there (its normal pointing to the body).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Touch<const D: usize> {
+    /// Index of the touch support in the system's supports.
+    pub support: usize,
+    pub point: Vector<D>,
+    pub plane: Plane<D>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -164,11 +179,18 @@ impl<const D: usize> Support<D> {
         )
     }
 
-    /// The body-frame point the support acts on.
-    pub fn point(&self) -> &Vector<D> {
+    /// The body-frame point the support acts on; none for a touch (its points vary).
+    pub fn point(&self) -> Option<&Vector<D>> {
         match &self.kind {
-            SupportKind::Contact { point, .. } | SupportKind::Anchor { point, .. } => point,
+            SupportKind::Contact { point, .. } | SupportKind::Anchor { point, .. } => Some(point),
+            SupportKind::Touch { .. } => None,
         }
+    }
+
+    /// Contact with fixed solids wherever the body meets them, friction `mu`.
+    pub fn touch(name: &str, mu: f64) -> Self {
+        assert!(mu >= 0.0, "friction coefficient must be ≥ 0");
+        Self::new(name, SupportKind::Touch { mu })
     }
 
     /// Whether the support carried load over the last step (a contact touching and pressing,

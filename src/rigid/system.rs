@@ -9,7 +9,7 @@
 
 use super::body::{RigidBody, Wrench};
 use super::solver::{solve, SolveReport, SolverSettings};
-use super::supports::{Support, SupportKind};
+use super::supports::{Support, SupportKind, Touch};
 use crate::Vector;
 use nalgebra::Vector3;
 
@@ -22,6 +22,10 @@ pub struct RigidSystem<const D: usize> {
     /// starting guess of the next step's coupling sub-iterations.
     pub acceleration: Vector<D>,
     pub angular_acceleration: Vector3<f64>,
+    /// The contact points of its touch supports for the next step (coupling::collide finds
+    /// them from the pose before each fluid step); empty without touch supports, not kept in
+    /// checkpoints.
+    pub touches: Vec<Touch<D>>,
 }
 
 /// What a step did.
@@ -41,6 +45,7 @@ impl<const D: usize> RigidSystem<D> {
             settings: SolverSettings::default(),
             acceleration: Vector::zeros(),
             angular_acceleration: Vector3::zeros(),
+            touches: Vec::new(),
         }
     }
 
@@ -72,7 +77,13 @@ impl<const D: usize> RigidSystem<D> {
         let kicked = self.body.clone();
         let mut broke = Vec::new();
         let solve = loop {
-            let report = solve(&mut self.body, &mut self.supports, &self.settings, dt);
+            let report = solve(
+                &mut self.body,
+                &mut self.supports,
+                &self.touches,
+                &self.settings,
+                dt,
+            );
             match self.most_overloaded_anchor() {
                 Some(k) => {
                     self.supports[k].broken = true;

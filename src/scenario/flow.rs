@@ -1,5 +1,6 @@
 //! The bookkeeping of the open boundaries (issue #6): after each step the inflow buffer
-//! spawns its due layers and the outflow plane deletes what crossed it; the counters and the
+//! spawns its due layers and the outflow plane deletes what crossed it, and the water squeezed
+//! out of a closing gap (isph::contact::SQUEEZE_GAP) is deleted too; the counters and the
 //! distance the buffer travelled since its last layer are part of the state (and of the
 //! checkpoint), so a resumed run makes the same particles with the same ids.
 //!
@@ -17,6 +18,8 @@ pub struct Flow {
     /// Particles the buffer made and the outflow deleted since t = 0.
     pub created: u64,
     pub deleted: u64,
+    /// Water particles deleted from gaps too narrow for them since t = 0.
+    pub squeezed: u64,
     /// The id of the next particle made: one past the largest id of the run.
     pub next_id: u32,
 }
@@ -36,8 +39,9 @@ pub fn particle_volume<const D: usize>(par: &Params<D>) -> f64 {
     par.mass / par.rho0
 }
 
-/// Spawn the layers due after a step of `dt` and delete what crossed the outflow plane.
-/// Costs nothing for a case without inflow and outflow.
+/// Spawn the layers due after a step of `dt`, delete what crossed the outflow plane and the
+/// water the step squeezed (`State::squeezed`). Costs nothing for a case without inflow,
+/// outflow and closing gaps.
 pub fn exchange<const D: usize>(par: &Params<D>, st: &mut State<D>, dt: f64) {
     if let Some(buffer) = &par.inflow {
         let step = buffer.velocity[0] * dt;
@@ -50,17 +54,27 @@ pub fn exchange<const D: usize>(par: &Params<D>, st: &mut State<D>, dt: f64) {
             st.flow.created += 1;
         }
     }
-    if let Some(plane) = par.outflow {
-        let keep = super::outflow::keep(&st.fluid.pos, &st.fluid.body, plane);
-        let before = st.fluid.len();
-        st.fluid.retain(&keep);
-        retain(&mut st.nu_t, &keep);
-        st.flow.deleted += (before - st.fluid.len()) as u64;
+    let squeezed = std::mem::take(&mut st.squeezed);
+    if par.outflow.is_none() && squeezed.is_empty() {
+        return;
     }
+    let mut keep = match par.outflow {
+        Some(plane) => super::outflow::keep(&st.fluid.pos, &st.fluid.body, plane),
+        None => vec![true; st.fluid.len()],
+    };
+    let all = st.fluid.len();
+    let past_outflow = keep.iter().filter(|&&k| !k).count();
+    for &i in &squeezed {
+        keep[i as usize] = false;
+    }
+    st.fluid.retain(&keep);
+    retain(&mut st.nu_t, &keep);
+    st.flow.deleted += past_outflow as u64;
+    st.flow.squeezed += (all - past_outflow - st.fluid.len()) as u64;
 }
 
 /// The row of flow.csv at the state's time (water only, not PMS bodies): t, fluid, created,
-/// deleted, volume_in, volume_out, stored_volume.
+/// deleted, squeezed, volume_in, volume_out, volume_squeezed, stored_volume.
 pub fn row<const D: usize>(par: &Params<D>, st: &State<D>) -> Vec<f64> {
     let v = particle_volume(par);
     let f = &st.flow;
@@ -70,19 +84,23 @@ pub fn row<const D: usize>(par: &Params<D>, st: &State<D>) -> Vec<f64> {
         n,
         f.created as f64,
         f.deleted as f64,
+        f.squeezed as f64,
         f.created as f64 * v,
         f.deleted as f64 * v,
+        f.squeezed as f64 * v,
         n * v,
     ]
 }
 
 /// flow.csv's columns (see [`row`]).
-pub const COLUMNS: [&str; 7] = [
+pub const COLUMNS: [&str; 9] = [
     "t",
     "fluid",
     "created",
     "deleted",
+    "squeezed",
     "volume_in",
     "volume_out",
+    "volume_squeezed",
     "stored_volume",
 ];

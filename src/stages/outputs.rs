@@ -49,7 +49,7 @@ pub struct Outputs {
     pub counters: Counters,
 }
 
-const SOLVER_COLUMNS: [&str; 15] = [
+const SOLVER_COLUMNS: [&str; 16] = [
     "t",
     "dt",
     "alpha",
@@ -60,6 +60,7 @@ const SOLVER_COLUMNS: [&str; 15] = [
     "u_max",
     "dt_limit",
     "wall_contacts",
+    "squeezed",
     "coupling_solves",
     "wall_neighbors",
     "wall_assembly",
@@ -252,6 +253,7 @@ impl Outputs {
             rep.u_max,
             rep.dt_limit,
             rep.wall_contacts as f64,
+            rep.squeezed as f64,
             rep.sub_iterations as f64,
             t.neighbors,
             t.assembly,

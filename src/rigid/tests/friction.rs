@@ -117,7 +117,7 @@ fn friction_cone_is_isotropic_3d() {
 fn girder_sliding_off_its_seats_falls() {
     let mut s = girder(MU);
     for b in &mut s.supports {
-        let start = s.body.world_point(b.point());
+        let start = s.body.world_point(b.point().unwrap());
         *b = b.clone().with_seat(start, 0.3);
     }
     let push = 1.5 * MU * weight(&s);
