@@ -6,7 +6,8 @@
 # the bed, the side walls and the domain start 20 m further upstream with it; and by the
 # outflow (below).
 # The real-size girder segment (geometry/girder_real_segment_mm.stl, 12.2 m along y) spans the
-# channel between side walls at y = +-6.25 m on four bearings, as in the surge.
+# channel between side walls at y = +-6.25 m on four bearings, as in the surge (and, off them,
+# the bed and the side walls as a `contact` support).
 # Coarse: d0 = 0.5 (the girder 3 particles tall, its webs and deck thinner than d0: `check`
 # warns). Finer runs: `--set resolution.d0=0.25` (about 8x the particles). Results in
 # VALIDATION.md.
@@ -44,6 +45,7 @@ walls:
         - { name: upstream_right, bearing: { at: [76.85, 5.5, 10.0], mu: 0.6, seat_half_length: 0.75 } }
         - { name: downstream_left, bearing: { at: [83.15, -5.5, 10.0], mu: 0.6, seat_half_length: 0.75 } }
         - { name: downstream_right, bearing: { at: [83.15, 5.5, 10.0], mu: 0.6, seat_half_length: 0.75 } }
+        - { name: bed, contact: { with: [bed, side_left, side_right], mu: 0.6 } }
 domain:
   min: [26.0, -9.0, -3.0]
   max: [126.0, 9.0, 40.0]

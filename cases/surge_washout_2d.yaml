@@ -16,7 +16,8 @@
 #   of span). It rests on two bearings under its outer girders (x = 76.85 and 83.15 m, z = 10 m),
 #   Coulomb friction mu = 0.6, each on a seat 1.5 m long (the pier cap: the girder falls once a
 #   bearing slides 0.75 m off its seat), no anchor and no stopper. A 2D section has no piers
-#   (they would dam the flow): the seats are all there is of them.
+#   (they would dam the flow): the seats are all there is of them. Off its seats it falls onto
+#   the bed, a `contact` support (mu = 0.6, coupling::collide).
 # - Outflow: water is deleted at x = 120 m.
 # - Resolution: d0 = 0.2 m (the 1.6 m girder 8 d0 tall, its 0.2 m webs one d0: coarse; the
 #   paper used 0.06 m in 3D).
@@ -54,6 +55,7 @@ walls:
       supports:
         - { name: upstream, bearing: { at: [76.85, 10.0], mu: 0.6, seat_half_length: 0.75 } }
         - { name: downstream, bearing: { at: [83.15, 10.0], mu: 0.6, seat_half_length: 0.75 } }
+        - { name: bed, contact: { with: [bed], mu: 0.6 } }
 domain:
   min: [46.0, -2.0]
   max: [126.0, 40.0]

@@ -2,7 +2,8 @@
 # (surge_washout_2d.yaml, whose README comment gives the scenario) extruded across the channel.
 # The real-size girder segment (geometry/girder_real_segment_mm.stl, 12.2 m long along y) spans
 # the channel between two side walls at y = +-6.25 m, as the paper's 12.2 m deep model does; it
-# rests on four bearings (its two bearing lines of the 2D case at both ends). The 15 m storage
+# rests on four bearings (its two bearing lines of the 2D case at both ends); off them it
+# falls onto the bed or meets a side wall, a `contact` support (mu = 0.6). The 15 m storage
 # at 10 m/s is fed by the inflow 50 m from the left corner across the whole width (its buffer
 # 3 m long here, the two kernel supports it needs at d0 = 0.5).
 # Coarse: d0 = 0.5 (the girder 3 particles tall, its webs and deck thinner than d0: `check`
@@ -39,6 +40,7 @@ walls:
         - { name: upstream_right, bearing: { at: [76.85, 5.5, 10.0], mu: 0.6, seat_half_length: 0.75 } }
         - { name: downstream_left, bearing: { at: [83.15, -5.5, 10.0], mu: 0.6, seat_half_length: 0.75 } }
         - { name: downstream_right, bearing: { at: [83.15, 5.5, 10.0], mu: 0.6, seat_half_length: 0.75 } }
+        - { name: bed, contact: { with: [bed, side_left, side_right], mu: 0.6 } }
 domain:
   min: [46.0, -9.0, -3.0]
   max: [126.0, 9.0, 40.0]
