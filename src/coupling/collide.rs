@@ -25,8 +25,8 @@ use parry3d_f64::shape::SharedShape;
 /// The half width in y of a fixed wall's band in 2D, in units of the body's (d₀/2).
 const FIXED_BAND: f64 = 4.0;
 
-/// A contact normal of a 2D case must lie in the x–z plane: one more than this far out of it
-/// is an artefact of the extrusion (an end of a band), not a contact of the section.
+/// A contact normal of a 2D case must lie in the x–z plane: a normal whose in-plane part is
+/// shorter than this comes from the extrusion (an end of a band), not from the section.
 const IN_PLANE: f64 = 0.5;
 
 /// The shapes of one `contact` support: the body's surface in its body frame and the fixed
@@ -37,9 +37,11 @@ pub(crate) struct Collider {
     pub(crate) body_index: usize,
     /// Index of the touch support in its body's supports.
     pub(crate) support: usize,
+    /// The body's surface and its pose in the body frame (origin at the centre of mass).
     body: (SharedShape, Pose3),
     /// The largest distance of the body's surface from its centre of mass (m).
     reach: f64,
+    /// The fixed walls it may touch, with their world poses.
     fixed: Vec<(SharedShape, Pose3)>,
 }
 
@@ -64,9 +66,14 @@ pub(crate) fn colliders<const D: usize>(
                 .expect("coupling::build makes a touch support of each contact");
             let walls: Vec<&Solid> = with.iter().map(|&w| &case.walls[w]).collect();
             let x0 = system.body.position;
-            let mut c = Collider::new(index, &case.walls[solid], &x0, &walls, case.resolution.d0);
-            c.body_index = k;
-            out.push(c);
+            let d0 = case.resolution.d0;
+            out.push(Collider::new(
+                (k, index),
+                &case.walls[solid],
+                &x0,
+                &walls,
+                d0,
+            ));
         }
     }
     out
@@ -152,10 +159,10 @@ fn pose<const D: usize>(body: &RigidBody<D>) -> Pose3 {
 }
 
 impl Collider {
-    /// Touch support `support` of the body on `solid` (centre of mass `x0` at set-up) against
-    /// the fixed walls `walls`; `d0` sets the 2D bands' width.
+    /// Touch support `support` = (body index, support index) of the body on `solid` (centre of
+    /// mass `x0` at set-up) against the fixed walls `walls`; `d0` sets the 2D bands' width.
     pub(crate) fn new<const D: usize>(
-        support: usize,
+        (body_index, support): (usize, usize),
         solid: &Solid,
         x0: &Vector<D>,
         walls: &[&Solid],
@@ -168,7 +175,7 @@ impl Collider {
             .map(|v| from_v3(v3(v)).norm())
             .fold(0.0, f64::max);
         Collider {
-            body_index: 0,
+            body_index,
             support,
             body: shape(solid, x0, half),
             reach,

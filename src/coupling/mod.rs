@@ -66,6 +66,7 @@ pub struct Coupling<const D: usize> {
     pub(crate) theta: f64,
     /// The shapes of the bodies' `contact` supports (collide.rs).
     pub(crate) colliders: Vec<collide::Collider>,
+    /// The particle spacing, which sets the touch points' prediction distance.
     pub(crate) d0: f64,
 }
 

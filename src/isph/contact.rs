@@ -84,10 +84,13 @@ fn faces_over<'a, const D: usize>(
 pub const SQUEEZE_GAP: f64 = 0.9;
 
 /// Whether the particle at `x` lies between two facing surfaces (normals more than 120° apart)
-/// closer than [`SQUEEZE_GAP`] d₀: the film under a body settling on the floor, which drains
-/// in a real flow and which the lattice cannot resolve below one particle. The sinking box at
-/// d₀ = 0.02 hovered 0.65 d₀ over the floor on four such particles (ρ ≈ 1150–1216) until one
-/// was pushed through the floor (VALIDATION.md, moving bodies).
+/// closer than [`SQUEEZE_GAP`] d₀ that are closing on each other: the film under a body
+/// settling on the floor, which drains in a real flow and which the lattice cannot resolve
+/// below one particle. The sinking box at d₀ = 0.02 hovered 0.65 d₀ over the floor on four
+/// such particles (ρ ≈ 1150–1216) until one was pushed through the floor (VALIDATION.md,
+/// moving bodies). A gap that is not closing keeps its water, however narrow: a fixed slot, or
+/// a girder's end beside a channel wall, is geometry the lattice under-resolves, not a film
+/// being squeezed out.
 fn squeezed<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
@@ -95,13 +98,14 @@ fn squeezed<const D: usize>(
     i: usize,
     x: &Vector<D>,
 ) -> bool {
-    let faces: Vec<(Vector<D>, f64)> = faces_over(par, nb, walls, i, x)
-        .map(|(w, rn)| (walls.normal[w], rn - walls.dist[w]))
+    let faces: Vec<(Vector<D>, f64, Vector<D>)> = faces_over(par, nb, walls, i, x)
+        .map(|(w, rn)| (walls.normal[w], rn - walls.dist[w], walls.wall_vel[w]))
         .collect();
-    faces.iter().enumerate().any(|(a, (na, ca))| {
-        faces[a + 1..]
-            .iter()
-            .any(|(nb, cb)| na.dot(nb) < -0.5 && ca + cb < SQUEEZE_GAP * par.d0)
+    faces.iter().enumerate().any(|(k, (na, ca, ua))| {
+        faces[k + 1..].iter().any(|(n_b, cb, ub)| {
+            let closing = (ub - ua).dot(na) < 0.0;
+            na.dot(n_b) < -0.5 && ca + cb < SQUEEZE_GAP * par.d0 && closing
+        })
     })
 }
 
@@ -216,8 +220,9 @@ mod tests {
     }
 
     /// A water particle centred between a floor and a lid `gap` d₀ apart (one row of wall
-    /// particles each, d₀/2 behind its face): whether the contact reports it squeezed.
-    fn squeezed_between_plates(gap: f64) -> Vec<u32> {
+    /// particles each, d₀/2 behind its face), the lid moving down at `lid_speed`: whether the
+    /// contact reports it squeezed.
+    fn squeezed_between_plates(gap: f64, lid_speed: f64) -> Vec<u32> {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
         let case = crate::config::load_case(&root.join("cases/hydrostatic_2d.yaml"), &[]).unwrap();
         let par = Params::<2>::from_case(&case);
@@ -233,6 +238,7 @@ mod tests {
             );
             let lid = (gap + 0.5) * d0;
             walls.push(Vector::<2>::new(x, lid), -Vector::<2>::y(), 0.5 * d0, 1);
+            *walls.wall_vel.last_mut().unwrap() = Vector::<2>::new(0.0, -lid_speed);
         }
         let mut fluid = FluidSet::<2>::default();
         let x = Vector::<2>::new(0.3 * d0, 0.5 * gap * d0);
@@ -242,13 +248,16 @@ mod tests {
         apply(&par, &nb, &walls, &mut pos, &mut vel).squeezed
     }
 
-    /// A gap of one lattice row (d₀, a row of water at rest between two walls) keeps its
-    /// particle; below [`SQUEEZE_GAP`] d₀ the particle has no room and is reported.
+    /// A closing gap of one lattice row (d₀, a row of water between two walls) keeps its
+    /// particle; below [`SQUEEZE_GAP`] d₀ the particle has no room and is reported. A gap that
+    /// is not closing (fixed, or opening) keeps it at any width.
     #[test]
-    fn a_particle_is_squeezed_only_in_a_gap_narrower_than_a_lattice_row() {
-        assert!(squeezed_between_plates(1.0).is_empty());
-        assert!(squeezed_between_plates(0.95).is_empty());
-        assert_eq!(squeezed_between_plates(0.85), vec![0]);
-        assert_eq!(squeezed_between_plates(0.3), vec![0]);
+    fn a_particle_is_squeezed_only_in_a_closing_gap_narrower_than_a_lattice_row() {
+        assert!(squeezed_between_plates(1.0, 0.1).is_empty());
+        assert!(squeezed_between_plates(0.95, 0.1).is_empty());
+        assert_eq!(squeezed_between_plates(0.85, 0.1), vec![0]);
+        assert_eq!(squeezed_between_plates(0.3, 0.1), vec![0]);
+        assert!(squeezed_between_plates(0.3, 0.0).is_empty());
+        assert!(squeezed_between_plates(0.3, -0.1).is_empty());
     }
 }

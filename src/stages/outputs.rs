@@ -191,8 +191,11 @@ impl Outputs {
             forces: CsvTable::new(&force_columns(case)),
             bodies: CsvTable::new(&body_columns(case.dimension, &layout)),
             layout,
-            flow: (case.inflow.is_some() || case.outflow.is_some())
-                .then(|| CsvTable::new(&crate::scenario::flow::COLUMNS)),
+            // Moving walls can squeeze water out of a closing gap (isph::contact).
+            flow: (case.inflow.is_some()
+                || case.outflow.is_some()
+                || case.bodies.iter().any(Option::is_some))
+            .then(|| CsvTable::new(&crate::scenario::flow::COLUMNS)),
             counters: Counters {
                 frame: 0,
                 next_frame: 0.0,

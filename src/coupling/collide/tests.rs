@@ -25,7 +25,7 @@ fn body_over<const D: usize>(body: &Solid, pier: &Solid) -> (RigidSystem<D>, Col
         RigidBody::new(m.mass, m.inertia, m.centre),
         vec![Support::touch("pier", MU)],
     );
-    let collider = Collider::new(0, body, &m.centre, &[pier], D0);
+    let collider = Collider::new((0, 0), body, &m.centre, &[pier], D0);
     (system, collider)
 }
 
@@ -143,7 +143,7 @@ fn the_real_girder_mesh_lands_level_on_two_pier_caps() {
         RigidBody::new(m.mass, m.inertia, m.centre),
         vec![Support::touch("caps", MU)],
     );
-    let c = Collider::new(0, girder, &m.centre, &[&caps[0], &caps[1]], D0);
+    let c = Collider::new((0, 0), girder, &m.centre, &[&caps[0], &caps[1]], D0);
     run(&mut s, &c, &Wrench::zero(), 1.0);
     let b = &s.body;
     let w = b.mass * 9.81;
