@@ -1,8 +1,8 @@
 # The real girder segment of the wash-out cases (as cases/girder_still_2d.yaml) as a PMS body
 # released in still water 0.2 m above two piers, one under each bearing line (issue 6: contact
 # of the girder with piers, parry3d for the contact geometry). It sinks onto the piers' tops
-# and rests there. The piers are boxes 1 m wide from the tank's floor to z = 9.8 m; the
-# girder's underside is at z = 10 m at the start.
+# and rests there. The piers are boxes 1 m wide (x = 76.4-77.4 and 82.6-83.6 m, faces on the
+# lattice) from the tank's floor to z = 9.8 m; the girder's underside is at z = 10 m at the start.
 # Validates: a body's `contact` support (coupling::collide): the girder lands on the piers'
 # tops by 1 s and rests on them, level and still (tests/coupling.rs, at d0 = 0.2; measured:
 # lands at 0.34 s). With `--set 'walls[3].body.coupling=force'` it does not reach them in 3 s
@@ -22,9 +22,9 @@ walls:
   - name: tank
     tank: { min: [74.0, 8.0], max: [86.0, 14.0], open_top: true }
   - name: pier_upstream
-    box: { min: [76.35, 8.0], max: [77.35, 9.8] }
+    box: { min: [76.4, 8.0], max: [77.4, 9.8] }
   - name: pier_downstream
-    box: { min: [82.65, 8.0], max: [83.65, 9.8] }
+    box: { min: [82.6, 8.0], max: [83.6, 9.8] }
   - name: girder
     mesh:
       file: ../geometry/girder_real_segment_mm.stl

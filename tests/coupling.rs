@@ -254,10 +254,11 @@ fn sinking_box_comes_to_rest_on_the_floor() {
 /// measured 0.34 s), and from 0.3 s after it to 2 s its underside stays on the piers' tops
 /// (z = 9.8 m): each pier line's point (3.15 m either side of the centre) within 0.01 d₀ of
 /// its rest, the contact carrying load in at least 90 % of the steps, and the girder slower
-/// than 0.1 m/s (a tenth of its fall speed). The PMS load is noisy (12–113 kN/m against the
-/// buoyancy 31 kN/m, VALIDATION.md): a spike above the weight lifts it off for a step or two.
-/// Measured: |z − rest| ≤ 0.76 mm, |θ| ≤ 2.2·10⁻⁴ rad (the points within 1.45 mm), |v| ≤
-/// 0.051 m/s, held in 129 of 137 steps.
+/// than 0.1 m/s (a tenth of its fall speed). The PMS load is noisy (spikes of up to twice the
+/// weight less the buoyancy), so the contact may let go for a step. Measured: |z − rest| ≤
+/// 0.38 mm, |θ| ≤ 1.1·10⁻⁴ rad (the points within 0.73 mm), |v| ≤ 0.026 m/s, held in all 137
+/// steps (with the piers' faces off the lattice by d₀/4: 0.76 mm, 2.2·10⁻⁴ rad, 0.051 m/s,
+/// held in 129).
 #[test]
 fn girder_released_over_piers_comes_to_rest_on_them() {
     let case = common::case("girder_pier_drop_2d.yaml", &["simulate.end_time=2.0"]);
