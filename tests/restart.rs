@@ -70,6 +70,36 @@ const FLOATING: Scene = Scene {
     ],
 };
 
+/// The sinking box (issue #6) to t = 0.5 s (~75 steps): the water under it is squeezed out at
+/// 0.218 s and it lands on its `ground` at 0.308 s, after the checkpoints of 0.05 s and more.
+const SINKING: Scene = Scene {
+    case: "sinking_box_2d",
+    sets: &[
+        "--set",
+        "resolution.d0=0.02",
+        "--set",
+        "simulate.end_time=0.5",
+        "--set",
+        "simulate.checkpoint.every_time=0.05",
+        "--set",
+        "output.frame_interval=0.05",
+    ],
+};
+
+/// The PMS girder dropped onto two piers (issue #6) to t = 0.6 s: its `contact` support's touch
+/// points, found from the pose each step (not saved), carry it from 0.34 s.
+const PIERS: Scene = Scene {
+    case: "girder_pier_drop_2d",
+    sets: &[
+        "--set",
+        "simulate.end_time=0.6",
+        "--set",
+        "simulate.checkpoint.every_time=0.05",
+        "--set",
+        "output.frame_interval=0.05",
+    ],
+};
+
 const SETS: &[&str] = DAM.sets;
 
 impl Scene {
@@ -268,6 +298,41 @@ fn moving_body_killed_and_resumed_is_bitwise_identical() {
         (z[0], z[z.len() - 1])
     );
     kill_resume_and_compare(&FLOATING, "restart-floating", &a);
+}
+
+/// Water squeezed out from under a sinking box and a body landing on contact points across a
+/// restart: the squeezed count (flow.csv), the deletion and the touches found after the resume
+/// give the uninterrupted run's outputs byte for byte.
+#[test]
+fn squeezing_and_touching_bodies_killed_and_resumed_are_bitwise_identical() {
+    for (scene, tag) in [(&SINKING, "restart-sinking"), (&PIERS, "restart-piers")] {
+        let a = uninterrupted(scene, &format!("{tag}-reference"));
+        // What each run must have done by its end: squeezed water, and be resting on its support.
+        let done: &[(&str, &str)] = match scene.case {
+            "sinking_box_2d" => &[("flow.csv", "squeezed"), ("bodies.csv", "box_floor_holds")],
+            _ => &[("bodies.csv", "girder_piers_holds")],
+        };
+        for (file, col) in done {
+            let csv = fs::read_to_string(a.join(file)).unwrap();
+            let mut lines = csv.lines();
+            let k = lines
+                .next()
+                .unwrap()
+                .split(',')
+                .position(|c| c == *col)
+                .unwrap_or_else(|| panic!("{tag}: no column {col} in {file}"));
+            let last: f64 = lines
+                .last()
+                .unwrap()
+                .split(',')
+                .nth(k)
+                .unwrap()
+                .parse()
+                .unwrap();
+            assert!(last > 0.0, "{tag}: {file} {col} is {last} at the end");
+        }
+        kill_resume_and_compare(scene, tag, &a);
+    }
 }
 
 /// Kills a run of `scene` after a checkpoint, resumes it, and compares every output with the

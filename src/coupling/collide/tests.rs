@@ -166,3 +166,37 @@ fn the_real_girder_mesh_lands_level_on_two_pier_caps() {
     assert!((f.z / w - 1.0).abs() < 1e-6, "{f}");
     assert!(f.x.abs().max(f.y.abs()) < 1e-6 * w, "{f}");
 }
+
+/// A fixed wall that is a mesh: a 1 m box dropped 0.1 m onto the real girder's deck (its top at
+/// z = 1.6 m), in 3D on the triangle mesh and in 2D on the section's band (girder_still_2d's
+/// girder, the deck at z = 11.6 m), rests on it: its centre 0.2 m above the deck to 10⁻⁶ m,
+/// level and still, the reaction its weight to 10⁻⁶.
+#[test]
+fn a_box_dropped_on_the_girder_mesh_rests_on_its_deck() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let load = |name: &str| crate::config::load_case(&root.join("cases").join(name), &[]).unwrap();
+    let case3 = load("girder_real_voxelize_3d.yaml");
+    let (mut s, c) = body_over::<3>(
+        &solid(&[-0.5, -0.5, 1.7], &[0.5, 0.5, 2.1]),
+        &case3.walls[0],
+    );
+    run(&mut s, &c, &Wrench::zero(), 1.0);
+    let w3 = s.body.mass * 9.81;
+    let (z3, f3) = (s.body.position.z, s.supports[0].force);
+    assert!((z3 - 1.8).abs() < 1e-6, "3D: z {z3}");
+    assert!(s.body.orientation.angle() < 1e-6 && s.body.velocity.norm() < 1e-6);
+    assert!((f3.z / w3 - 1.0).abs() < 1e-6, "3D: {f3}");
+    let case2 = load("girder_still_2d.yaml");
+    let (mut s, c) = body_over::<2>(&solid(&[79.5, 11.7], &[80.5, 12.1]), &case2.walls[1]);
+    run(&mut s, &c, &Wrench::zero(), 1.0);
+    let w = s.body.mass * 9.81;
+    let (z2, f2) = (s.body.position[1], s.supports[0].force);
+    println!(
+        "3D: z {z3:.9}, reaction {:.9} W; 2D: z {z2:.9}, reaction {:.9} W",
+        f3.z / w3,
+        f2[1] / w
+    );
+    assert!((z2 - 11.8).abs() < 1e-6, "2D: z {z2}");
+    assert!(s.body.angle().abs() < 1e-6 && s.body.velocity.norm() < 1e-6);
+    assert!((f2[1] / w - 1.0).abs() < 1e-6, "2D: {f2}");
+}
