@@ -5,8 +5,11 @@
 # lattice) from the tank's floor to z = 9.8 m; the girder's underside is at z = 10 m at the start.
 # Validates: a body's `contact` support (coupling::collide): the girder lands on the piers'
 # tops by 1 s and rests on them, level and still (tests/coupling.rs, at d0 = 0.2; measured:
-# lands at 0.34 s). With `--set 'walls[3].body.coupling=force'` it does not reach them in 3 s
-# (ARCHITECTURE.md, open problems).
+# lands at 0.34 s). That fall is too fast, close to the 0.26 s without drag: the PMS girder
+# falls as if the water in its pockets and between the piers were not there, which holds the
+# force-based girder back (`--set 'walls[3].body.coupling=force'`: 0.12 m in 3 s at d0 = 0.1;
+# at d0 = 0.2 it stops on that water's compression at 0.86 s; VALIDATION.md "Contact with
+# piers"). The case tests the contact, not the fall.
 # Reference: the piers' geometry (the rest height); a fall without drag (0.26 s, the earliest).
 # Run: `cargo run --release -- simulate cases/girder_pier_drop_2d.yaml` (seconds).
 version: 1

@@ -25,7 +25,10 @@ fn main() -> std::io::Result<()> {
         dir.join("girder_real_segment_mm.stl"),
         stl::to_binary(&real),
     )?;
+    let cylinder = generate::cylinder(0.1, 96, -0.05, 0.05);
+    std::fs::write(dir.join("cylinder_r100mm.stl"), stl::to_binary(&cylinder))?;
     for (name, mesh) in [
+        ("cylinder", &cylinder),
         ("rect", &rect),
         ("trapezoid", &trapezoid),
         ("real (mm)", &real),

@@ -258,7 +258,10 @@ fn sinking_box_comes_to_rest_on_the_floor() {
 /// weight less the buoyancy), so the contact may let go for a step. Measured: |z − rest| ≤
 /// 0.38 mm, |θ| ≤ 1.1·10⁻⁴ rad (the points within 0.73 mm), |v| ≤ 0.026 m/s, held in all 137
 /// steps (with the piers' faces off the lattice by d₀/4: 0.76 mm, 2.2·10⁻⁴ rad, 0.051 m/s,
-/// held in 129).
+/// held in 129). This tests the contact, not the fall: the PMS girder falls too fast, as if
+/// the water in its pockets and between the piers were not there (the force-based girder,
+/// whose fall converges with d₀, sinks 0.12 m in 3 s; VALIDATION.md "Contact with piers"),
+/// which is what brings it to the piers within the test's seconds.
 #[test]
 fn girder_released_over_piers_comes_to_rest_on_them() {
     let case = common::case("girder_pier_drop_2d.yaml", &["simulate.end_time=2.0"]);

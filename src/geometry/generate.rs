@@ -75,6 +75,19 @@ pub fn prism(section: &[[f64; 2]], y0: f64, y1: f64) -> RawMesh {
     outward(mesh)
 }
 
+/// A circular cylinder of `radius` about the y axis through the origin, from y0 to y1: the
+/// prism of a regular polygon of `sides` vertices on the circle (its area is the circle's to
+/// 1 − sin(2π/n) n/(2π), 0.07 % at n = 96).
+pub fn cylinder(radius: f64, sides: usize, y0: f64, y1: f64) -> RawMesh {
+    let section: Vec<[f64; 2]> = (0..sides)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / sides as f64;
+            [radius * a.cos(), radius * a.sin()]
+        })
+        .collect();
+    prism(&section, y0, y1)
+}
+
 /// The box [lo, hi].
 pub fn cuboid(lo: [f64; 3], hi: [f64; 3]) -> RawMesh {
     prism(
