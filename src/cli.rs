@@ -2,6 +2,7 @@
 //! `--threads`, `--set PATH=VALUE`, `-v/-q`.
 
 use clap::{Parser, Subcommand};
+use std::ffi::OsString;
 use std::path::PathBuf;
 
 #[derive(Debug, Parser)]
@@ -28,6 +29,36 @@ pub struct Cli {
     pub quiet: bool,
     #[command(subcommand)]
     pub command: Command,
+}
+
+impl Cli {
+    /// Parses the command line (exiting with clap's message on an error). clap keeps only the
+    /// values of a global option given after the subcommand when it is given on both sides
+    /// (clap-rs/clap#1570): `washout --set A simulate F --set B` dropped A without a word, so
+    /// every `--set` is read from the arguments themselves, in their order.
+    pub fn from_args(args: impl IntoIterator<Item = OsString>) -> Self {
+        let args: Vec<OsString> = args.into_iter().collect();
+        let mut cli = Cli::parse_from(&args);
+        cli.set = every_set(&args);
+        cli
+    }
+}
+
+/// The values of every `--set VALUE` and `--set=VALUE` before a `--`, in order.
+fn every_set(args: &[OsString]) -> Vec<String> {
+    let mut found = Vec::new();
+    let mut it = args.iter().skip(1).map(|a| a.to_string_lossy());
+    while let Some(a) = it.next() {
+        if a == "--" {
+            break;
+        }
+        if a == "--set" {
+            found.extend(it.next().map(|v| v.into_owned()));
+        } else if let Some(v) = a.strip_prefix("--set=") {
+            found.push(v.to_owned());
+        }
+    }
+    found
 }
 
 #[derive(Debug, Subcommand)]
@@ -107,4 +138,36 @@ pub enum Command {
         #[arg(long)]
         case: Option<std::path::PathBuf>,
     },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(args: &[&str]) -> Cli {
+        Cli::from_args(args.iter().map(OsString::from))
+    }
+
+    #[test]
+    fn every_set_is_kept_on_both_sides_of_the_subcommand() {
+        let cli = parse(&[
+            "washout",
+            "--set",
+            "simulate.beta=0.5",
+            "check",
+            "case.yaml",
+            "--set=resolution.d0=0.04",
+            "--set",
+            "simulate.alpha=0.2",
+        ]);
+        assert_eq!(
+            cli.set,
+            [
+                "simulate.beta=0.5",
+                "resolution.d0=0.04",
+                "simulate.alpha=0.2"
+            ]
+        );
+        assert!(parse(&["washout", "check", "case.yaml"]).set.is_empty());
+    }
 }

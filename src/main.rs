@@ -1,11 +1,10 @@
 //! Entry point: parse the command line, run, and map errors to exit codes
 //! (1 other, 2 invalid input, 3 numerical blow-up, 4 output I/O, 130 interrupted).
 
-use clap::Parser;
 use washout::cli::Cli;
 
 fn main() {
-    let cli = Cli::parse();
+    let cli = Cli::from_args(std::env::args_os());
     match washout::app::run(cli) {
         Ok(()) => {}
         Err(e) => {

@@ -54,7 +54,7 @@ fn rms_over_travel(track: &[(f64, f64)], exp: &[(f64, f64)]) -> f64 {
 /// floats upright: it rocks with the tank's sloshing (up to 0.021 rad by t = 8 s; the
 /// force-based coupling on the same case 0.015 rad), far from capsizing; the bound is 3°.
 /// Measured 2026-12-17: −0.57 % with the force limit on the whole acceleration (−1.0 %
-/// before); at d₀ = 0.01 −0.25 % PMS and +1.4 % force-based (VALIDATION.md).
+/// before); −0.47 % since the interior's expansion is relaxed (2026-12-24); at d₀ = 0.01 −0.25 % PMS and +1.4 % force-based (VALIDATION.md).
 #[test]
 fn pms_floating_box_floats_at_its_archimedes_draft() {
     let case = common::case(
@@ -109,7 +109,8 @@ fn pms_floating_box_floats_at_its_archimedes_draft() {
 
 /// Qiu et al.'s falling solid (cases/qiu_falling_2d.yaml, PMS, d₀ = 0.002: 10 particles
 /// across): the centre's height against the experiment's within an RMS of 10 % of its travel
-/// (the criterion). Measured 2026-12-17: 8.5 %; the square falls about 0.02 s ahead of
+/// (the criterion). Measured 2026-12-17: 8.5 %; 9.3 % since the density term relaxes
+/// the interior's expansion (2026-12-24); the square falls about 0.02 s ahead of
 /// the experiment, and rests 4.5 mm lower, where the experiment's curve ends at 0.0145 m for
 /// a centre that lies 0.010 m over the floor (VALIDATION.md).
 #[test]

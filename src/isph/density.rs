@@ -65,12 +65,26 @@ pub fn compression<const D: usize>(par: &Params<D>, rho: f64) -> f64 {
     (rho / par.rho_ref - 1.0).max(0.0)
 }
 
-/// The compression the density term acts on: beyond the dead band ε (`simulate.
-/// density_dead_band`, default 10⁻³). Being one-sided, the term rectifies the round-off
-/// oscillations of still water: for any α ≥ 10⁻³ a mode of the near-surface layers then grew by
-/// ~0.2 %/step at the same rate (α = 10⁻⁶ and α = 0 did not grow; ARCHITECTURE.md). Compression
-/// below 0.1 % is within the summation density's own scatter on a disordered arrangement, so
-/// leaving it alone costs nothing measurable (dam-break front unchanged to 0.1 %).
-pub fn relaxed_error<const D: usize>(par: &Params<D>, rho: f64) -> f64 {
-    (compression(par, rho) - par.density_dead_band).max(0.0)
+/// The density error the density term acts on, beyond the dead band ε (`simulate.
+/// density_dead_band`, default 10⁻³): compression, and for an interior particle (neither a
+/// free-surface nor a wall particle in its support, so that its summation density is neither
+/// truncated nor read across a thin plate, a corner or a moving face) expansion too.
+/// Compression alone, the term let the water expand wherever particles spread into a void:
+/// behind a rising body, by the particle shifting of step 5, which moves particles into it
+/// without the pressure's flow; Qiu's floating solid's tank lost 8 % of its density in 1 s and
+/// its level rose 4.4 mm where it should have fallen 1.6 mm (ARCHITECTURE.md departure 8).
+/// Near a free surface a low summation density is the kernel's truncation, not an expansion,
+/// and relaxing it pulls surface particles together. The dead band keeps the term from
+/// rectifying the round-off oscillations of still water: for any α ≥ 10⁻³ a mode of the
+/// near-surface layers grew by ~0.2 %/step without it (α = 10⁻⁶ and α = 0 did not grow;
+/// ARCHITECTURE.md); an error below 0.1 % is within the summation density's own scatter on a
+/// disordered arrangement, so leaving it alone costs nothing measurable (dam-break front
+/// unchanged to 0.1 %).
+pub fn relaxed_error<const D: usize>(par: &Params<D>, rho: f64, interior: bool) -> f64 {
+    let error = rho / par.rho_ref - 1.0;
+    if error > 0.0 || !interior {
+        (compression(par, rho) - par.density_dead_band).max(0.0)
+    } else {
+        (error + par.density_dead_band).min(0.0)
+    }
 }

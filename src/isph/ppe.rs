@@ -1,6 +1,7 @@
 //! Step 3 (paper eq. 4): the pressure Poisson equation
-//!   ⟨∇²p⟩_i = ρ₀/Δt ⟨∇·u*⟩_i − α ρ₀ max(ρ*_i/ρ_ref − 1 − ε, 0)/Δt²,
-//! the density term relaxing compression beyond a dead band ε (see `density::relaxed_error`),
+//!   ⟨∇²p⟩_i = ρ₀/Δt ⟨∇·u*⟩_i − α ρ₀ e_i/Δt²,
+//! e_i the density error ρ*_i/ρ_ref − 1 beyond a dead band ε, compression only but in the
+//! interior, where expansion is relaxed too (see `density::relaxed_error`),
 //! with the Morris/Shao–Lo Laplacian Σ_j 2V (p_i − p_j) F_ij, the divergence
 //! ⟨∇·u*⟩_i = Σ_j V (u*_j − u*_i)·∇W_ij, p = 0 on free-surface particles, and the wall
 //! pressures as unknowns with their boundary rows (implicit Neumann condition, eq. 16), and
@@ -71,12 +72,14 @@ pub fn assemble<const D: usize>(
             let mut diag = 0.0;
             let mut div = 0.0;
             let mut first_moment = Vector::<D>::zeros();
+            let mut interior = true;
 
             for &j in nb.fluid.of(i) {
                 let ju = j as usize;
                 if ju == i || (nb.is_wall(ju) && walls.dry[ju - nf]) {
                     continue;
                 }
+                interior &= !nb.is_wall(ju) && !surface[ju];
                 let rij = par.periodic.displacement(&xi, &nb.all_pos[ju]);
                 let r = rij.norm();
                 let c =
@@ -103,7 +106,8 @@ pub fn assemble<const D: usize>(
             // that a linear pressure field solves the discrete equation exactly.
             let consistency = nb.rho(par, i) * grad_est[i].dot(&first_moment);
             let relaxation =
-                -alpha * par.rho0 * super::density::relaxed_error(par, rho[i]) / (dt * dt);
+                -alpha * par.rho0 * super::density::relaxed_error(par, rho[i], interior)
+                    / (dt * dt);
             let source = par.rho0 / dt * div + relaxation - consistency;
             (entries, -source)
         })
