@@ -76,10 +76,13 @@ pub fn assemble<const D: usize>(
 
             for &j in nb.fluid.of(i) {
                 let ju = j as usize;
-                if ju == i || (nb.is_wall(ju) && walls.dry[ju - nf]) {
+                if ju == i {
                     continue;
                 }
                 interior &= !nb.is_wall(ju) && !surface[ju];
+                if nb.is_wall(ju) && walls.dry[ju - nf] {
+                    continue;
+                }
                 let rij = par.periodic.displacement(&xi, &nb.all_pos[ju]);
                 let r = rij.norm();
                 let c =
