@@ -171,8 +171,8 @@ fn submerged_real_girder_on_its_bearings_feels_its_buoyancy() {
 /// four trapped particles (ρ 1150–1216 kg/m³) until one was pushed through the floor at
 /// t = 0.44 s. Bounds:
 /// - it reaches the floor (the `ground` contact carries load) by t = 0.5 s: no sooner than the
-///   0.14 s of a fall at (1 − ρ_w/ρ_s) g without drag or added mass; measured 0.308 s here and
-///   at d₀ = 0.01;
+///   0.14 s of a fall at (1 − ρ_w/ρ_s) g without drag or added mass; measured 0.285 s here
+///   (0.308 s, here and at d₀ = 0.01, before the interior expansion was relaxed);
 /// - from 0.3 s after its arrival to t = 1.5 s the contact holds at every step, the box within
 ///   0.01 d₀ of the floor and 0.02 d₀ of where it stood then, and level within 10⁻³ rad (a 2 cm
 ///   rise of one corner is 0.1 rad). It rests with a stick–slip jitter: the water's horizontal
