@@ -27,7 +27,10 @@ fn main() -> std::io::Result<()> {
     )?;
     let cylinder = generate::cylinder(0.1, 96, -0.05, 0.05);
     std::fs::write(dir.join("cylinder_r100mm.stl"), stl::to_binary(&cylinder))?;
+    let sphere = generate::icosphere([0.0; 3], 0.1, 4);
+    std::fs::write(dir.join("sphere_r100mm.stl"), stl::to_binary(&sphere))?;
     for (name, mesh) in [
+        ("sphere", &sphere),
         ("cylinder", &cylinder),
         ("rect", &rect),
         ("trapezoid", &trapezoid),
