@@ -14,15 +14,18 @@ use washout::simulation::Simulation;
 /// together. Bound 2 %: the tank's walls and surface 4.5 diameters away change the added mass
 /// by under 1 % (a released box's first acceleration changed 0.7 % when the tank was doubled),
 /// the polygon's area is the circle's to 0.07 %, and the sub-iterations stop when the body's
-/// acceleration changes by under 10⁻³ of itself. Measured: +0.9 % at d₀ = 0.02 (10 particles across), −0.2 % at
-/// d₀ = 0.01.
+/// acceleration changes by under 10⁻³ of itself. Measured: +0.9 % at d₀ = 0.02 (10 particles
+/// across), −0.2 % at d₀ = 0.01.
 #[test]
 fn released_cylinder_starts_with_the_added_mass_of_potential_flow() {
     for d0 in ["0.02", "0.01"] {
         let set = format!("resolution.d0={d0}");
         let case = common::case("released_cylinder_2d.yaml", &[&set]);
         let (rho_w, g) = (case.fluid.density, case.fluid.gravity);
-        let rho_s = 2000.0;
+        let rho_s = case.bodies[1]
+            .as_ref()
+            .expect("the cylinder is a body")
+            .density;
         let expected = g * (rho_s - rho_w) / (rho_s + rho_w);
         let mut sim = Simulation::<2>::new(&case).unwrap();
         let v0 = sim.state.bodies[0].body.velocity;

@@ -82,9 +82,10 @@ pub fn compression<const D: usize>(par: &Params<D>, rho: f64) -> f64 {
 /// unchanged to 0.1 %).
 pub fn relaxed_error<const D: usize>(par: &Params<D>, rho: f64, interior: bool) -> f64 {
     let error = rho / par.rho_ref - 1.0;
+    let band = par.density_dead_band;
     if error > 0.0 || !interior {
-        (compression(par, rho) - par.density_dead_band).max(0.0)
+        (error - band).max(0.0)
     } else {
-        (error + par.density_dead_band).min(0.0)
+        (error + band).min(0.0)
     }
 }
