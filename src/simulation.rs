@@ -153,6 +153,7 @@ impl<const D: usize> Simulation<D> {
         let s = &self.state;
         let p = self.pressures();
         let moving: Vec<u16> = self.coupling.solids().collect();
+        let vel_visc = crate::boundary::viscous_velocities(&self.par, &nb, &s.walls, &s.fluid.vel);
         (0..self.centres.len())
             .map(|b| {
                 let body = b as u16;
@@ -174,6 +175,7 @@ impl<const D: usize> Simulation<D> {
                     &p,
                     &s.fluid.vel,
                     &s.walls,
+                    &vel_visc,
                     &s.nu_t,
                     body,
                     centre,

@@ -88,12 +88,40 @@ fn set_velocities<const D: usize>(
         .enumerate()
     {
         if viscous {
-            let uw = walls.wall_vel[w];
-            walls.vel_visc[w] = uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta);
+            walls.vel_visc[w] = viscous_velocity(par, walls, w, &vv);
             walls.dry[w] = dry;
         }
         walls.vel_div[w] = vv;
     }
+}
+
+/// Wall particle w's velocity in the viscous term from its probe's fluid velocity `vv`: the
+/// β-blend of eq. 12 applied to the velocity relative to the wall.
+fn viscous_velocity<const D: usize>(
+    par: &Params<D>,
+    walls: &WallSet<D>,
+    w: usize,
+    vv: &Vector<D>,
+) -> Vector<D> {
+    let uw = walls.wall_vel[w];
+    uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta)
+}
+
+/// The viscous wall velocities that the fluid velocities `fluid_vel` give (eq. 12), without
+/// storing them: the wall forces of a state pair its fluid velocities with these, not with the
+/// ones the last step's viscous term used (mirrored from uⁿ while the fluid now holds uⁿ⁺¹:
+/// a one-step lag that added F Δt-sized shear to a plate under an accelerating channel flow).
+pub fn viscous_velocities<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    fluid_vel: &[Vector<D>],
+) -> Vec<Vector<D>> {
+    probe_velocities(par, nb, walls, fluid_vel)
+        .iter()
+        .enumerate()
+        .map(|(w, (vv, _))| viscous_velocity(par, walls, w, vv))
+        .collect()
 }
 
 /// The fluid velocity at each wall particle's probe (its own velocity without fluid around)

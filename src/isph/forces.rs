@@ -81,7 +81,8 @@ pub struct PressurePairs<const D: usize> {
 
 /// Forces on the wall particles of solid `body`, moments about `centre`, and the pressure
 /// pairs' part of them (a moving body replaces the wet part by the surface integral at its
-/// face, coupling::face); `p` holds fluid then wall pressures.
+/// face, coupling::face); `p` holds fluid then wall pressures, `vel_visc` the walls' viscous
+/// velocities to pair with the fluid's `vel`.
 #[allow(clippy::too_many_arguments)]
 pub fn wall_forces<const D: usize>(
     par: &Params<D>,
@@ -89,6 +90,7 @@ pub fn wall_forces<const D: usize>(
     p: &[f64],
     vel: &[Vector<D>],
     walls: &WallSet<D>,
+    vel_visc: &[Vector<D>],
     nu_t: &[f64],
     body: u16,
     centre: &Vector<D>,
@@ -126,8 +128,7 @@ pub fn wall_forces<const D: usize>(
             }
             let nu = par.nu + nu_t[i];
             let lap = par.kernel.laplacian_weight(r);
-            let pair =
-                -(vel[i] - walls.vel_visc[j - nf]) * (par.mass * par.volume * 2.0 * nu * lap);
+            let pair = -(vel[i] - vel_visc[j - nf]) * (par.mass * par.volume * 2.0 * nu * lap);
             add(2, j, &pair);
         }
         for part in 0..3 {

@@ -157,6 +157,7 @@ pub fn step<const D: usize>(
                         &p,
                         &st.fluid.vel,
                         &st.walls,
+                        &st.walls.vel_visc,
                         &st.nu_t,
                         *solid,
                         centre,
