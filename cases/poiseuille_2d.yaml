@@ -30,6 +30,9 @@ simulate:
   boundary: virtual_marker
   beta: 0.0
   alpha: 0.1
+  # Without shifting the sheared rows cluster near the walls from t ~ 5 s and the run stops on
+  # compression at 7.8 s; with it the channel reaches its steady profile (VALIDATION.md).
+  shifting: { coefficient: 2.0, max_fraction: 0.1 }
 output:
   frame_interval: 0.5
   gauges:
