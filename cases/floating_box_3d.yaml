@@ -1,9 +1,12 @@
-# The floating box in 3D (issue 6), as a PMS body: a 0.4 x 0.4 x 0.2 m box of density
-# 500 kg/m3 released with its bottom 0.05 m above its floating position in a 1.2 m x 0.6 m tank
-# of water 0.4 m deep (Archimedes: the draft is 0.1 m, its centre at 0.422 m with the water's
-# rise). Coarse: d0 = 0.05, the box 4 particles tall (a documented run, VALIDATION.md; finer:
-# `--set resolution.d0=0.025`, 8x the particles).
-# Validates: the PMS coupling (coupling::pms) in 3D against Archimedes.
+# The floating box in 3D (issue 6): a 0.4 x 0.4 x 0.2 m box of density 500 kg/m3 released
+# with its bottom 0.05 m in the water (half its floating draft) in a 1.2 m x 0.6 m tank of
+# water 0.4 m deep. Archimedes: the draft is 0.1 m; with the water carved out by the box's
+# initial overlap (0.008 m3) the centre and the level settle at 0.411 m. Coarse: d0 = 0.05,
+# the box 4 particles tall (draft -4.5 % PMS, -1.5 % force-based); `--set resolution.d0=0.025`
+# (8 tall, -2.4 % PMS, -1.2 % force-based) and `--set resolution.d0=0.016666666666666666` (12 tall, -1.3 %, 47 min on
+# one thread); `--set 'walls[1].body.coupling=force'` for the force-based coupling
+# (VALIDATION.md, "The floating box in 3D").
+# Validates: the PMS and force-based couplings in 3D against Archimedes.
 # Reference: Archimedes; the draft of a floating body of density rho_s is (rho_s/rho_w) H.
 version: 1
 case: floating_box_3d

@@ -12,7 +12,7 @@
 # Coarse: d0 = 0.004 (the block 6 particles tall, 16 920 water + 31 448 wall particles, about
 # 5 min on 2 threads: RMS 10.1 %); finer, one row (0.002 m) over the floor: `--set
 # resolution.d0=0.002 --set 'walls[1].box.min=[0.052,0.048,0.002]' --set
-# 'walls[1].box.max=[0.100,0.096,0.026]'` (8x the particles, hours on one thread; VALIDATION.md).
+# 'walls[1].box.max=[0.100,0.096,0.026]'` (8x the particles, 2.4 h on one thread: RMS 8.1 %; VALIDATION.md).
 # Reference: Qiu et al. 2017 (experimental curve, digitised by the data's source).
 version: 1
 case: qiu_floating_3d
