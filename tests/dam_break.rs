@@ -82,7 +82,7 @@ fn surge_front_converges_and_matches_experiments() {
         })
         .collect();
     // Koshizuka & Oka within 15 %. Martin & Moyce is printed and recorded in VALIDATION.md: at
-    // 18.5 % it misses the 15 % target of the core issue (the front runs ahead of the
+    // 16.8 % it misses the 15 % target of the core issue (the front runs ahead of the
     // experiment, as converged solvers do); that target stays open, not loosened here.
     assert!(
         errors[0].1 <= 0.15,

@@ -7,11 +7,12 @@
 //!   second, and the plate, its only boundary, is what takes it. That the scheme's own pairs
 //!   hand all of it to the plate (rather than some to the kernel-corrected gradient's
 //!   non-antisymmetric fluid pairs) is not shown by this balance;
-//! - the two evaluations of the load on the plate (pair forces, surface integral) are printed,
-//!   not held: at this resolution they read 12 % and 15 % below the loss, at 20 particles
-//!   across (d₀ = 0.005, a documented run) +7 % and −4 % (VALIDATION.md). That the loads the
-//!   solid reports are not the momentum the water loses is issue 5's open problem; this test
-//!   pins the part that holds.
+//! - the two evaluations of the load on the plate (pair forces, surface integral) are within
+//!   10 % of that loss: the accuracy a reported load needs for issue 5's 15 % against a
+//!   measured force, with the experiments' own ~5 % scatter left over. Measured: −3.6 % and
+//!   −4.6 %; with the impact term on the deeper wall layers' markers (before 2026-12-25,
+//!   boundary::marker) −12 % and −15 %, which this bound catches. At 5 and 20 particles across
+//!   (documented runs) the loads lie within −14…+7 % (VALIDATION.md): not a converged result.
 
 mod common;
 
@@ -89,4 +90,10 @@ fn jet_load_on_a_plate_follows_the_momentum_theorem() {
         change.abs() < 0.01 * exact,
         "water's momentum changes at {change} N/m"
     );
+    for (name, load) in [("pair forces", fp), ("surface integral", fs)] {
+        assert!(
+            (load / felt - 1.0).abs() < 0.10,
+            "{name} {load} N/m against the {felt} N/m the water loses"
+        );
+    }
 }

@@ -11,19 +11,21 @@
 //!   min(0, (uⁿ_v − u_wall)·n̂ + ε)/Δt: the normal velocity of water still moving into the wall
 //!   (beyond a small dead band ε), which is zero when eq. 13 holds and keeps it enforced after
 //!   an impact; water moving away from the wall is not sucked back (the wall is not a bond).
-//!   On the first layer of a moving wall (d < d₀) the term is two-sided and without the dead
+//!   The term acts on the first layer only (d < d₀), whose marker lies d₀/2 out, where water
+//!   moving into the wall is penetration; on a moving wall it is two-sided and without the dead
 //!   band, (uⁿ_v − u_wall)·n̂/Δt: with a_w it makes the jump ρ₀ (u*_v − v_wall^{n+1})·n̂/Δt,
 //!   the Neumann condition of the projection, so the water follows the wall's normal velocity
 //!   itself, not only its change (a box started spinning lost no spin to the water at its
-//!   first step, and the water it swept was only squeezed). Deeper layers of a moving wall
-//!   have no impact term: their markers lie 3d₀/2 and 5d₀/2 (a thin part's ghosts up to 6d₀)
-//!   into the water, where the flow's normal velocity is not the wall's, and the jump
-//!   multiplies that difference by 2d (two-sided on all layers the spun pivoted box's |ω| grew
-//!   from 0.018 to 0.14 rad/s in 2 s; on the first only, with the surface-integral load,
-//!   0.009–0.018; one-sided on the deeper ones, the real girder's face took the oncoming
-//!   surge's 12 m/s over 2d ≤ 1.2 m as a pressure: spikes of 1.5 MN/m in single steps as the
-//!   water reached it, against about 0.3 MN/m without; ARCHITECTURE.md, "Moving bodies").
-//!   Fixed walls keep the one-sided term on every layer (their validated results unchanged).
+//!   first step, and the water it swept was only squeezed). Deeper layers have none: their
+//!   markers lie 3d₀/2 and 5d₀/2 (a thin part's ghosts up to 6d₀) into the water, where the
+//!   flow's normal velocity is not the wall's and is no penetration, and a one-step stop there,
+//!   multiplied by 2d, is a pressure the flow does not have. On a stagnation flow p is even
+//!   about the wall (∂p/∂n̂ = 0 on it), so the jump of a deeper layer is zero: with the term, a
+//!   jet turned by a plate loaded it 11 % under ρU²h at 10 particles across the jet, without
+//!   it 3.6 % (tests/jet_on_plate.rs); on a moving girder it gave spikes of 1.5 MN/m in single
+//!   steps as the surge reached it, against about 0.3 MN/m without (ARCHITECTURE.md, "Moving
+//!   bodies"; two-sided on all layers the spun pivoted box's |ω| grew from 0.018 to 0.14 rad/s
+//!   in 2 s).
 //!
 //! p_v is interpolated over fluid *and* wet wall neighbours, the wall pressures being unknowns
 //! of the same solve: a Shepard sum over fluid alone is biased towards the interior and lowers
@@ -69,9 +71,9 @@ pub fn marker_accel<const D: usize>(
             let moving = uw != Vector::<D>::zeros() || walls.wall_acc[w] != Vector::<D>::zeros();
             let first_layer = walls.dist[w] < par.d0;
             let approach = match (moving, first_layer) {
+                (_, false) => 0.0,
                 (true, true) => relative,
-                (true, false) => 0.0,
-                (false, _) => (relative + APPROACH_DEADBAND * par.kernel.h / dt).min(0.0),
+                (false, true) => (relative + APPROACH_DEADBAND * par.kernel.h / dt).min(0.0),
             };
             (us - un) / dt + n * (approach / dt)
         })
