@@ -23,8 +23,8 @@ resolution:
   h_over_d0: 1.5
   kernel: wendland_c2
 simulate:
-  # T = t sqrt(2g/a) = 3.0, the validation window; the run-up on the right wall after
-  # t = 0.7 s is not yet handled (see VALIDATION.md).
+  # T = t sqrt(2g/a) = 3.0, the validation window; run longer, the splash up the right wall
+  # leaves the domain's top at t = 0.99 s (VALIDATION.md).
   end_time: 0.68
   boundary: virtual_marker
   beta: 0.8
