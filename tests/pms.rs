@@ -55,7 +55,8 @@ fn rms_over_travel(track: &[(f64, f64)], exp: &[(f64, f64)]) -> f64 {
 /// force-based coupling on the same case 0.015 rad), far from capsizing; the bound is 3°.
 /// Measured 2026-12-17: −0.57 % with the force limit on the whole acceleration (−1.0 %
 /// before); −0.47 % since the interior's expansion is relaxed (2026-12-24), −0.68 % since
-/// the expansion beside wet fixed walls is corrected too (2026-12-24, later); at d₀ = 0.01
+/// the expansion beside wet fixed walls is corrected too (2026-12-24, later), −0.83 % since
+/// the impact term acts on the first wall layer only (2026-12-25); at d₀ = 0.01
 /// −0.25 % PMS and +1.4 % force-based (VALIDATION.md).
 #[test]
 fn pms_floating_box_floats_at_its_archimedes_draft() {

@@ -1,9 +1,9 @@
 //! Stability at the extremes of Δt (issue 8), on the dam break at d₀ = 0.04 (h = 0.06 m) to
-//! t = 0.75 s, through the impact on the far wall and the splash up it (12–14 m/s; the case
-//! file ends at 0.68 s for its finer spacings, where the run-up later escapes the wall; at
-//! 0.04 it holds to 0.95 s). Ended at 0.68 s, the 2× fixed Δt reached its stop at its last
-//! step or not at all, a knife-edge that the wall-contact change of 2026-12-17 tipped. The CFL limit of the issue is the
-//! adaptive Δt's, 0.25 h/U with U = √(2 g H) = 6.26 m/s, the column's free-fall speed: 2.4 ms.
+//! t = 0.75 s, through the impact on the far wall and the splash up it (11.7–14.3 m/s; the
+//! case file ends at 0.68 s, the validation window; past it the splash leaves the domain's
+//! top at 0.99 s). Ended at 0.68 s, the 2× fixed Δt reached its stop at its last step or not
+//! at all, a knife-edge that the wall-contact change of 2026-12-17 tipped. The CFL limit of
+//! the issue is the adaptive Δt's, 0.25 h/U with U = √(2 g H) = 6.26 m/s, the column's free-fall speed: 2.4 ms.
 //! - Adaptive Δt at 1×, 2×, 4× and 5× that limit (`cfl` 0.25, 0.5, 1 and 1.25) must finish:
 //!   from 4× on the force limit on the whole acceleration holds the impact.
 //! - A fixed Δt at 1× finishes; at 3× and 5× the run must stop with a message that names
@@ -14,7 +14,9 @@
 //!   until 2026-12-24, finished with the density term beside fixed walls, stopped at 1.14 since
 //!   the impact term acts on the first wall layer only, 2026-12-25). So at 2× the test holds
 //!   what the issue asks of a fixed Δt beyond the limit on either side: no step above Courant 1
-//!   is taken, and the run either finishes or is stopped with that message.
+//!   is taken, and the run either finishes or is stopped with that message. This checks the
+//!   guard at 2×, not the splash's physics (the finished branch's Courant bound holds whenever
+//!   the guard works); 3× and 5× are where it must act.
 //!
 //! Every run's tables must hold finite numbers only, and its frames stay readable.
 

@@ -21,8 +21,9 @@
 //!   flow's normal velocity is not the wall's and is no penetration, and a one-step stop there,
 //!   multiplied by 2d, is a pressure the flow does not have. On a stagnation flow p is even
 //!   about the wall (∂p/∂n̂ = 0 on it), so the jump of a deeper layer is zero: with the term, a
-//!   jet turned by a plate loaded it 11 % under ρU²h at 10 particles across the jet, without
-//!   it 3.6 % (tests/jet_on_plate.rs); on a moving girder it gave spikes of 1.5 MN/m in single
+//!   jet turned by a plate loaded it 12 % (pairs) and 15 % (surface integral) under the
+//!   momentum the water lost at 10 particles across the jet, without it 3.6 and 4.6 %
+//!   (tests/jet_on_plate.rs); on a moving girder it gave spikes of 1.5 MN/m in single
 //!   steps as the surge reached it, against about 0.3 MN/m without (ARCHITECTURE.md, "Moving
 //!   bodies"; two-sided on all layers the spun pivoted box's |ω| grew from 0.018 to 0.14 rad/s
 //!   in 2 s).
