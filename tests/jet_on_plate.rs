@@ -29,18 +29,6 @@ const T1: f64 = 1.0;
 const REACH: (f64, f64) = (0.4, 0.7);
 const BAND: (f64, f64) = (0.4, 0.6);
 
-/// Least-squares slope of y against t.
-fn slope(s: &[(f64, f64)]) -> f64 {
-    let n = s.len() as f64;
-    let (mt, my) = (
-        s.iter().map(|p| p.0).sum::<f64>() / n,
-        s.iter().map(|p| p.1).sum::<f64>() / n,
-    );
-    let num: f64 = s.iter().map(|p| (p.0 - mt) * (p.1 - my)).sum();
-    let den: f64 = s.iter().map(|p| (p.0 - mt).powi(2)).sum();
-    num / den
-}
-
 fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len() as f64
 }
@@ -74,7 +62,7 @@ fn jet_load_on_a_plate_follows_the_momentum_theorem() {
         surface.push(load.surface[0]);
     }
     let exact = RHO * U * U * H;
-    let (brought, change) = (mean(&flux), slope(&momentum));
+    let (brought, change) = (mean(&flux), common::line_fit(&momentum).2);
     let felt = brought - change;
     let (fp, fs) = (mean(&pair), mean(&surface));
     eprintln!(

@@ -27,16 +27,15 @@ fn scatter(record: &[(f64, f64)]) -> f64 {
     let mut sum = 0.0;
     let mut n = 0;
     for &(t, u) in record {
-        let near: Vec<_> = record.iter().filter(|p| (p.0 - t).abs() < 0.025).collect();
+        let near: Vec<(f64, f64)> = record
+            .iter()
+            .filter(|p| (p.0 - t).abs() < 0.025)
+            .copied()
+            .collect();
         if near.len() < 4 {
             continue;
         }
-        let m = near.len() as f64;
-        let (st, su) = near.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
-        let (tm, um) = (st / m, su / m);
-        let stt: f64 = near.iter().map(|p| (p.0 - tm).powi(2)).sum();
-        let stu: f64 = near.iter().map(|p| (p.0 - tm) * (p.1 - um)).sum();
-        let slope = if stt > 0.0 { stu / stt } else { 0.0 };
+        let (tm, um, slope) = common::line_fit(&near);
         sum += (u - um - slope * (t - tm)).powi(2);
         n += 1;
     }

@@ -44,6 +44,19 @@ pub fn interp(track: &[(f64, f64)], t: f64) -> f64 {
     z0 + (z1 - z0) * (t - t0) / (t1 - t0)
 }
 
+/// Least-squares line through the points (x, y): (mean x, mean y, slope), the slope 0 when
+/// all x coincide.
+pub fn line_fit(points: &[(f64, f64)]) -> (f64, f64, f64) {
+    let n = points.len() as f64;
+    let (sx, sy) = points
+        .iter()
+        .fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
+    let (mx, my) = (sx / n, sy / n);
+    let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    (mx, my, if sxx > 0.0 { sxy / sxx } else { 0.0 })
+}
+
 fn reference_at(path: &Path) -> Vec<Vec<f64>> {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     text.lines()
