@@ -57,6 +57,11 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     for w in warnings
         .into_iter()
         .chain(crate::voxelize::alignment::warnings::<D>(case))
+        .chain(crate::gauge_placement::warnings(
+            case,
+            &sim.state.walls,
+            par.d0,
+        ))
     {
         out.push_str(&format!("\n  warning: {w}"));
     }

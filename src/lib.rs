@@ -14,6 +14,7 @@ pub mod coupling;
 pub mod design;
 pub mod forces;
 pub mod fuzz;
+pub mod gauge_placement;
 pub mod geometry;
 pub mod interrupt;
 pub mod io;

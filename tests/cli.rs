@@ -596,6 +596,28 @@ fn check_a_case() {
     assert!(!dir.join("out").exists(), "check must not write outputs");
 }
 
+/// A gauge under the floor is named, with what it will read; the same gauge on the face is not.
+#[test]
+fn check_names_a_gauge_inside_a_wall() {
+    let dir = temp_dir("cli-check-gauge");
+    copy_case("hydrostatic_2d.yaml", &dir);
+    let run = |z: &str| {
+        let gauges = format!("output.gauges=[{{name: level, kind: level, at: [0.25, {z}]}}]");
+        let mut args = vec!["check", "hydrostatic_2d.yaml", "--set", &gauges];
+        args.extend(SHORT);
+        ok(&washout(&dir, &args))
+    };
+    let under = run("-0.12");
+    assert!(
+        under.contains(
+            "warning: output.gauges[0] (level): the point [0.25, -0.12] lies 0.1200 m inside walls[0]"
+        ) && under.contains("reads its own point (a dry bed)"),
+        "{under}"
+    );
+    let on = run("0.0");
+    assert!(!on.contains("output.gauges"), "{on}");
+}
+
 #[test]
 fn check_a_pipeline() {
     // The project's own pipeline.yaml.

@@ -330,7 +330,8 @@ pub struct Checkpoint {
 pub enum GaugeKind {
     Pressure,
     Velocity,
-    /// Water level: the highest fluid particle within one d₀ (horizontally) of the point.
+    /// Water level: the top of the water column standing on the point, from the fluid within
+    /// one d₀ of it horizontally (`water_level::column_top`); the point belongs on the bed.
     Level,
     /// A pressure sensor on a wall: the face pressure at the point (on the wall's surface)
     /// from the wall particles that bear the water, as in the surface integral of forces.
