@@ -63,6 +63,17 @@ pub fn front_x<const D: usize>(sim: &Simulation<D>) -> f64 {
 }
 
 /// Mean height of the fluid particles.
+/// The lowest and highest fluid particle centres (∞, −∞ without fluid).
+pub fn height_range<const D: usize>(sim: &Simulation<D>) -> (f64, f64) {
+    sim.state
+        .fluid
+        .pos
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x[D - 1]), b.max(x[D - 1]))
+        })
+}
+
 pub fn mean_height<const D: usize>(sim: &Simulation<D>) -> f64 {
     let f = &sim.state.fluid;
     f.pos.iter().map(|x| x[D - 1]).sum::<f64>() / f.len() as f64

@@ -8,15 +8,7 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     let nf = sim.setup.fluid;
     let nw = sim.setup.walls;
     let threads = rayon::current_num_threads();
-    let z = D - 1;
-    let (lo, hi) = sim
-        .state
-        .fluid
-        .pos
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
-            (a.min(x[z]), b.max(x[z]))
-        });
+    let (lo, hi) = crate::analysis::height_range(&sim);
     let cost = crate::cost::estimate(case, &mut sim);
     let par = &sim.par;
     let mut out = format!(

@@ -207,38 +207,26 @@ fn time_scene<const D: usize>(
     Some((seconds, fine_iterations, steps, coarse.resolution.d0, n))
 }
 
-/// The estimate for `sim` as set up, to the case's end time. Steps `sim` (it is spent).
-pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimate {
-    estimate_timing_at_most(case, sim, TIMED_PARTICLES)
+/// How fast a case runs in simulated time: the speed its Δt limit is taken at, that Δt and the
+/// steps to its end time (what [`estimate`] and `washout calibrate` share).
+#[derive(Debug, Clone, Copy)]
+pub struct Pace {
+    /// The tallest lateral free face of the initial water [m] (see [`free_face_height`]).
+    pub free_face: f64,
+    /// See [`Estimate::speed`].
+    pub speed: f64,
+    pub dt: f64,
+    pub steps: f64,
+    /// A force-coupled body free to move (its sub-iterations add [`FREE_BODY_STEPS`]).
+    pub free_body: bool,
 }
 
-/// [`estimate`], timing a scene of more than `cap` particles at a coarser spacing.
-fn estimate_timing_at_most<const D: usize>(
-    case: &Case,
-    sim: &mut Simulation<D>,
-    cap: usize,
-) -> Estimate {
+/// The [`Pace`] of `sim` as set up (no step is taken).
+pub fn pace<const D: usize>(case: &Case, sim: &Simulation<D>) -> Pace {
     let par = &sim.par;
-    let end_time = case.simulate.end_time;
-    let nf = sim.state.fluid.len();
-    let particles = nf + sim.state.walls.len();
     let g = par.accel.norm();
+    let end_time = case.simulate.end_time;
     let inflow = par.inflow.as_ref().map_or(0.0, |b| b.velocity.norm());
-    // An inflow makes a layer every d₀ it travels; with an outflow, the water it adds is at
-    // most what fills the reach from the buffer to the outflow plane at the buffer's section
-    // (the rest is deleted there).
-    let inflow_per_second = par
-        .inflow
-        .as_ref()
-        .map_or(0.0, |b| b.layer.len() as f64 * b.velocity.norm() / par.d0);
-    let inflow_made = inflow_per_second * end_time;
-    let inflow_particles = match (&par.inflow, par.outflow) {
-        (Some(b), Some(x)) => {
-            let reach = b.layer.len() as f64 * (x - b.hi[0]).max(0.0) / par.d0;
-            inflow_made.min((reach - nf as f64).max(0.0))
-        }
-        _ => inflow_made,
-    };
     let free_face = free_face_height(sim);
     // A fall lasts at most the run: within t = T nothing falls faster than g T (a 0.02 s run
     // of girder_real_voxelize_3d's 1 m block was estimated at 8 steps against the 2 it took).
@@ -259,6 +247,52 @@ fn estimate_timing_at_most<const D: usize>(
             })
     });
     let steps = (end_time / dt).ceil() * if free_body { FREE_BODY_STEPS } else { 1.0 };
+    Pace {
+        free_face,
+        speed,
+        dt,
+        steps,
+        free_body,
+    }
+}
+
+/// The estimate for `sim` as set up, to the case's end time. Steps `sim` (it is spent).
+pub fn estimate<const D: usize>(case: &Case, sim: &mut Simulation<D>) -> Estimate {
+    estimate_timing_at_most(case, sim, TIMED_PARTICLES)
+}
+
+/// [`estimate`], timing a scene of more than `cap` particles at a coarser spacing.
+fn estimate_timing_at_most<const D: usize>(
+    case: &Case,
+    sim: &mut Simulation<D>,
+    cap: usize,
+) -> Estimate {
+    let par = &sim.par;
+    let end_time = case.simulate.end_time;
+    let nf = sim.state.fluid.len();
+    let particles = nf + sim.state.walls.len();
+    // An inflow makes a layer every d₀ it travels; with an outflow, the water it adds is at
+    // most what fills the reach from the buffer to the outflow plane at the buffer's section
+    // (the rest is deleted there).
+    let inflow_per_second = par
+        .inflow
+        .as_ref()
+        .map_or(0.0, |b| b.layer.len() as f64 * b.velocity.norm() / par.d0);
+    let inflow_made = inflow_per_second * end_time;
+    let inflow_particles = match (&par.inflow, par.outflow) {
+        (Some(b), Some(x)) => {
+            let reach = b.layer.len() as f64 * (x - b.hi[0]).max(0.0) / par.d0;
+            inflow_made.min((reach - nf as f64).max(0.0))
+        }
+        _ => inflow_made,
+    };
+    let Pace {
+        free_face,
+        speed,
+        dt,
+        steps,
+        free_body,
+    } = pace(case, sim);
     let nb = sim.neighborhood();
     let mean_nb = nb.fluid.total_pairs() as f64 / nf.max(1) as f64;
     let (fluid_bytes, wall_bytes) = bytes_per_particle(mean_nb);
