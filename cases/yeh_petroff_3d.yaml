@@ -9,8 +9,8 @@
 #   t = 0 (no gate is modelled: it lifts fast in the experiment);
 # - the bed downstream of the gate is dry here. The PySPH set-up puts a 0.01 m layer of water
 #   on it; at d0 = 0.02 that is a single lattice layer, which the bore pushed through the floor
-#   (a blow-up at 0.47 s, before the 3D wall contact of 2026-12-17); the dry bed runs to 1 s
-#   (VALIDATION.md). At d0 = 0.01
+#   (a blow-up at 0.47 s, before the 3D wall contact of 2026-12-17; on 2026-12-25 a 0.02 m
+#   layer ran to 1 s with no particle below the floor, VALIDATION.md). At d0 = 0.01
 #   the wet bed runs (cases/yeh_petroff_wet_3d.yaml, the documented validation run): the
 #   filtered peak force is then -2.2 % of the measured where the dry bed gives -30 %.
 # - the square column 0.12 x 0.12 m, centre at x = 0.96 m on the centre line, through the
@@ -23,8 +23,10 @@
 # 0.086 m behind the probe (VALIDATION.md). Test: tests/yeh_petroff.rs at d0 = 0.03.
 # Forces: forces.csv, wall `column` (Fx is the streamwise force the data gives).
 # End: 0.6 s, past the force peak and the velocity record's first 0.35 s after the bore's
-#   arrival at the probe (0.22-0.24 s); it runs on to 1 s at d0 = 0.02 (before the 3D wall
-#   contact of 2026-12-17 a particle fell through the floor at the far wall at 0.59 s).
+#   arrival at the probe (0.22-0.24 s). Run on (--set simulate.end_time=1.0) it stops at 0.73 s
+#   at d0 = 0.02, when the far wall's run-up throws spray over the domain's top (0.9 m; raise
+#   domain.max to go further); before the 3D wall contact of 2026-12-17 a particle fell
+#   through the floor at the far wall at 0.59 s.
 # Coarse by default (d0 = 0.02 m: 6 particles across the column) so that it runs in minutes
 # here; the issue's validation resolution is about 1 cm (--set resolution.d0=0.01, hours).
 version: 1
