@@ -61,6 +61,17 @@ fn is_case_file(path: &Path) -> bool {
         .unwrap_or(false)
 }
 
+/// The case of a case file, or the case a pipeline file runs (`check` and `calibrate` take
+/// either).
+fn case_of(file: &Path, overrides: &[config::Override]) -> anyhow::Result<config::model::Case> {
+    let path = if is_case_file(file) {
+        file.to_path_buf()
+    } else {
+        config::load_pipeline(file)?.case
+    };
+    Ok(config::load_case(&path, overrides)?)
+}
+
 /// The command line that continues an interrupted run: the same arguments, with `--resume` for
 /// `simulate` (`run` resumes by itself).
 fn resume_command(cli: &Cli) -> String {
@@ -313,12 +324,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             report_stage(&case, &cli.out, &cli, true)
         }
         Command::Check { file } => {
-            let case = if is_case_file(file) {
-                config::load_case(file, &overrides)?
-            } else {
-                let p = config::load_pipeline(file)?;
-                config::load_case(&p.case, &overrides)?
-            };
+            let case = case_of(file, &overrides)?;
             let text = match case.dimension {
                 2 => crate::check::describe::<2>(&case)?,
                 _ => crate::check::describe::<3>(&case)?,
@@ -331,7 +337,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             alphas,
             steps,
         } => {
-            let case = config::load_case(file, &overrides)?;
+            let case = case_of(file, &overrides)?;
             let text = match case.dimension {
                 2 => crate::calibrate::run::<2>(&case, alphas, *steps)?,
                 _ => crate::calibrate::run::<3>(&case, alphas, *steps)?,
