@@ -596,6 +596,38 @@ fn check_a_case() {
     assert!(!dir.join("out").exists(), "check must not write outputs");
 }
 
+/// `calibrate` takes the main job's pipeline (its case's still tank) and writes nothing.
+#[test]
+fn calibrate_the_pipelines_case() {
+    let dir = temp_dir("cli-calibrate");
+    let out = dir.join("out");
+    let o = washout(
+        &root(),
+        &[
+            "calibrate",
+            "pipeline.yaml",
+            "--steps",
+            "2",
+            "--alphas",
+            "0,0.1",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    let text = ok(&o);
+    assert!(
+        text.starts_with("calibrate cases/surge_washout_2d.yaml: its still tank"),
+        "{text}"
+    );
+    assert!(text.contains("2 steps per α"), "{text}");
+    assert_eq!(
+        text.lines().filter(|l| l.starts_with("  0.")).count(),
+        2,
+        "{text}"
+    );
+    assert!(!out.exists(), "calibrate must not write outputs");
+}
+
 /// A gauge under the floor is named, with what it will read; the same gauge on the face is not.
 #[test]
 fn check_names_a_gauge_inside_a_wall() {
