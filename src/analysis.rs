@@ -62,7 +62,6 @@ pub fn front_x<const D: usize>(sim: &Simulation<D>) -> f64 {
         + 0.5 * sim.par.d0
 }
 
-/// Mean height of the fluid particles.
 /// The lowest and highest fluid particle centres (∞, −∞ without fluid).
 pub fn height_range<const D: usize>(sim: &Simulation<D>) -> (f64, f64) {
     sim.state
@@ -74,6 +73,7 @@ pub fn height_range<const D: usize>(sim: &Simulation<D>) -> (f64, f64) {
         })
 }
 
+/// Mean height of the fluid particles.
 pub fn mean_height<const D: usize>(sim: &Simulation<D>) -> f64 {
     let f = &sim.state.fluid;
     f.pos.iter().map(|x| x[D - 1]).sum::<f64>() / f.len() as f64

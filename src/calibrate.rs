@@ -28,9 +28,10 @@ pub struct Trial {
     /// RMS deviation of the pressure from its linear fit, over ρ₀ g H, at the end.
     pub noise: f64,
     pub slope_ratio: f64,
-    /// The largest compression max(ρ*/ρ_ref − 1) of the first step (the jitter's) and of the
-    /// last: what the density term relaxed.
+    /// The largest compression max(ρ*/ρ_ref − 1) at the first step: the jitter's (NaN when no
+    /// step ran).
     pub first_compression: f64,
+    /// The largest compression at the last step: what the density term left of it.
     pub compression: f64,
     /// The step and the quantity of a blow-up that ended the trial early.
     pub blew_up: Option<(u64, String)>,
@@ -41,6 +42,7 @@ impl Trial {
     /// [`MAX_SLOPE_ERROR`] and the jitter's compression relaxed below [`MAX_COMPRESSION`].
     pub fn holds(&self) -> bool {
         self.blew_up.is_none()
+            && self.first_compression.is_finite()
             && self.drift.abs() <= MAX_DRIFT
             && (self.slope_ratio - 1.0).abs() <= MAX_SLOPE_ERROR
             && self.compression <= MAX_COMPRESSION
@@ -57,30 +59,34 @@ pub struct StillTank {
     /// The production Δt (fixed in the tank) and the speed it was taken at [m/s].
     pub dt: f64,
     pub speed: f64,
-    /// The production number of steps (to the case's end time at that Δt).
+    /// The production number of steps: the case's end time at that Δt (without the extra
+    /// steps `cost` counts for a free body, whose speed the tank has not).
     pub steps: u64,
 }
 
 /// The still tank of `case`: its fluid, resolution and `simulate` settings (boundary, β,
 /// turbulence, shifting, solver, dead band) with Δt fixed at the case's production Δt
 /// (`cost::pace`: the limit at the speed the run reaches), in an open tank whose water is as
-/// deep as the case's deepest water (2D: max(H/2, 20 d₀) wide; 3D: 20 d₀ each way). No bodies,
-/// inflow, outflow, periodic axes, body force, gauges or post.
+/// deep as the vertical extent of the case's water at the start (2D: max(H/2, 20 d₀) wide; 3D:
+/// 20 d₀ each way). No bodies, inflow, outflow, periodic axes, body force, gauges or post.
+/// An error for a case without gravity, whose still water has no hydrostatic pressure to test.
 pub fn still_tank<const D: usize>(case: &Case) -> anyhow::Result<StillTank> {
+    if case.fluid.gravity <= 0.0 {
+        anyhow::bail!(
+            "{}: fluid.gravity is {}: the still-water test needs gravity (calibrate α on a case \
+             with the production resolution and Δt under gravity)",
+            case.path.display(),
+            case.fluid.gravity
+        );
+    }
     let sim = Simulation::<D>::new(case)?;
     let pace = crate::cost::pace(case, &sim);
     let d0 = sim.par.d0;
     let z = D - 1;
     let (lo, hi) = crate::analysis::height_range(&sim);
-    let layers = match &case.inflow {
-        _ if hi >= lo => ((hi - lo) / d0).round() + 1.0,
-        Some(inflow) => (inflow.depth / d0).round(),
-        None => anyhow::bail!(
-            "{}: no water to calibrate on: the case has neither fluid regions nor an inflow",
-            case.path.display()
-        ),
-    };
-    let depth = layers.max(2.0) * d0;
+    // Simulation::new has filled the regions and any inflow buffer, and refuses a case
+    // without water.
+    let depth = (((hi - lo) / d0).round() + 1.0).max(2.0) * d0;
     let width = if D == 2 {
         (0.5 * depth / d0).round().max(MIN_WIDTH) * d0
     } else {
@@ -123,7 +129,7 @@ pub fn still_tank<const D: usize>(case: &Case) -> anyhow::Result<StillTank> {
         width,
         dt: pace.dt,
         speed: pace.speed,
-        steps: pace.steps.ceil() as u64,
+        steps: (case.simulate.end_time / pace.dt).ceil() as u64,
     })
 }
 
@@ -216,14 +222,20 @@ pub fn run<const D: usize>(
         trials.push(t);
     }
     match recommend(&trials) {
-        Some(t) => out.push_str(&format!(
-            "recommended: alpha = {} (simulate.alpha; or simulate.alpha_tau = {:.3e} s at this Δt), \
-             drift {:.3} d0, pressure noise {:.2e} of rho g H",
+        Some(t) => {
+            out.push_str(&format!(
+            "recommended: alpha = {} (simulate.alpha{}), drift {:.3} d0, pressure noise {:.2e} \
+             of rho g H",
             t.alpha,
-            tank.dt / t.alpha,
+            if t.alpha > 0.0 {
+                format!("; or simulate.alpha_tau = {:.3e} s at this Δt", tank.dt / t.alpha)
+            } else {
+                String::new()
+            },
             t.drift,
             t.noise
-        )),
+        ))
+        }
         None => out.push_str(&format!(
             "no α holds the still water: none ran its {steps} steps with the column within \
              {MAX_DRIFT} d0, the pressure slope within {:.0} % of rho g and the compression \

@@ -49,11 +49,7 @@ pub fn describe<const D: usize>(case: &Case) -> anyhow::Result<String> {
     for w in warnings
         .into_iter()
         .chain(crate::voxelize::alignment::warnings::<D>(case))
-        .chain(crate::gauge_placement::warnings(
-            case,
-            &sim.state.walls,
-            par.d0,
-        ))
+        .chain(crate::gauge_placement::warnings::<D>(case))
     {
         out.push_str(&format!("\n  warning: {w}"));
     }

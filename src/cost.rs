@@ -216,8 +216,10 @@ pub struct Pace {
     /// See [`Estimate::speed`].
     pub speed: f64,
     pub dt: f64,
+    /// Steps to the end time: end time / Δt, times [`FREE_BODY_STEPS`] with a free body.
     pub steps: f64,
-    /// A force-coupled body free to move (its sub-iterations add [`FREE_BODY_STEPS`]).
+    /// A force-coupled body free to move (its Δt falls as it moves: [`FREE_BODY_STEPS`]; its
+    /// sub-iterations: [`FREE_BODY_ITERATIONS`]).
     pub free_body: bool,
 }
 

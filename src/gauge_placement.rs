@@ -2,26 +2,32 @@
 //! the user meant. A level gauge reads the water column from its point up
 //! (`water_level::column_top`), so one more than a d₀ under a floor's face reads its own point
 //! for the whole run; a velocity or pressure gauge in a solid reads the kernel-weighted fluid
-//! around it, which lies on one side only.
+//! around it, which lies on one side only. Tested on the solids' signed distance (geometry::
+//! sdf), which also covers points deeper than the wall particles' shell and thin plates.
 
 use crate::config::model::{Case, GaugeKind};
-use crate::particles::WallSet;
+use crate::geometry::Solids;
 use crate::Vector;
 
-/// One warning per gauge whose point lies behind a solid's surface: in the cell (the cube
-/// of side d₀) of a wall particle, on the solid's side of that particle's face. Wall-pressure
-/// gauges are meant to sit on a face and are not tested; ghosts lie in the water.
-pub fn warnings<const D: usize>(case: &Case, walls: &WallSet<D>, d0: f64) -> Vec<String> {
+/// One warning per gauge whose point lies inside a solid of the case (its signed distance
+/// below zero, the solids as set up at t = 0). Wall-pressure gauges are meant to sit on a face
+/// and are not tested.
+pub fn warnings<const D: usize>(case: &Case) -> Vec<String> {
+    let d0 = case.resolution.d0;
+    let solids = Solids::<D>::from_config(&case.walls, &case.bodies);
     let mut out = Vec::new();
     for (i, g) in case.output.gauges.iter().enumerate() {
         if g.kind == GaugeKind::WallPressure {
             continue;
         }
         let at = Vector::<D>::from_iterator(g.at.iter().copied());
-        let Some((k, depth)) = depth_inside(walls, &at, d0) else {
+        let Some((s, _, solid)) = solids.distance(&at) else {
             continue;
         };
-        let solid = usize::from(walls.solid[k]);
+        let depth = -s;
+        if depth <= 1e-9 * d0 {
+            continue;
+        }
         let consequence = match g.kind {
             GaugeKind::Level if depth > d0 => {
                 "a level gauge reads the water column from its point up, so this one reads its \
@@ -42,52 +48,16 @@ pub fn warnings<const D: usize>(case: &Case, walls: &WallSet<D>, d0: f64) -> Vec
     out
 }
 
-/// The deepest a point lies behind the face of a wall particle whose cell holds it, with that
-/// particle: None when no cell holds the point or it is on the water's side of every face.
-fn depth_inside<const D: usize>(
-    walls: &WallSet<D>,
-    at: &Vector<D>,
-    d0: f64,
-) -> Option<(usize, f64)> {
-    let half = 0.5 * d0 * (1.0 + 1e-9);
-    (0..walls.len())
-        .filter(|&k| !walls.ghost[k])
-        .filter_map(|k| {
-            let r = at - walls.pos[k];
-            if r.amax() > half {
-                return None;
-            }
-            let depth = walls.dist[k] - r.dot(&walls.normal[k]);
-            (depth > 1e-9 * d0).then_some((k, depth))
-        })
-        .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// A floor of wall particles at z = −d₀/2, −3d₀/2, … under x ∈ [0, 1] (2D).
-    fn floor(d0: f64) -> WallSet<2> {
-        let mut w = WallSet::<2>::default();
-        for layer in 0..3 {
-            for c in 0..(1.0 / d0) as usize {
-                let z = -(layer as f64 + 0.5) * d0;
-                w.push(
-                    Vector::<2>::new((c as f64 + 0.5) * d0, z),
-                    Vector::<2>::new(0.0, 1.0),
-                    -z,
-                    0,
-                );
-            }
-        }
-        w
-    }
-
+    /// A 2D tank (floor at z = 0) with a 0.1 m box standing in it, and one gauge.
     fn case_with(at: [f64; 2], kind: &str) -> Case {
         let text = format!(
-            "version: 1\ncase: t\ndimension: 2\nfluid: {{regions: [{{min: [0, 0], max: [1, 0.5]}}]}}\n\
-             walls: [{{tank: {{min: [0, 0], max: [1, 1], open_top: true}}}}]\n\
+            "version: 1\ncase: t\ndimension: 2\nfluid: {{regions: [{{min: [0, 0], max: [0.4, 0.5]}}]}}\n\
+             walls: [{{tank: {{min: [0, 0], max: [1, 1], open_top: true}}}}, \
+             {{name: block, box: {{min: [0.6, 0], max: [0.7, 0.1]}}}}]\n\
              domain: {{min: [-0.1, -0.1], max: [1.1, 1.1]}}\nresolution: {{d0: 0.02}}\n\
              simulate: {{end_time: 0.1}}\n\
              output: {{gauges: [{{name: g, kind: {kind}, at: [{}, {}]}}]}}\n",
@@ -99,37 +69,38 @@ mod tests {
 
     #[test]
     fn a_level_gauge_on_the_face_passes_and_one_under_it_is_named() {
-        let d0 = 0.02;
-        let w = floor(d0);
-        let on = case_with([0.51, 0.0], "level");
-        assert!(warnings(&on, &w, d0).is_empty());
-        let shallow = case_with([0.51, -0.005], "level");
-        let msg = warnings(&shallow, &w, d0);
-        assert_eq!(msg.len(), 1);
+        assert!(warnings::<2>(&case_with([0.2, 0.0], "level")).is_empty());
+        let shallow = warnings::<2>(&case_with([0.2, -0.005], "level"));
+        assert_eq!(shallow.len(), 1);
         assert!(
-            msg[0].contains("0.0050 m inside walls[0] (wall0)"),
+            shallow[0].contains("0.0050 m inside walls[0] (wall0)"),
             "{}",
-            msg[0]
+            shallow[0]
         );
-        assert!(!msg[0].contains("dry bed"), "{}", msg[0]);
-        let deep = case_with([0.51, -0.05], "level");
-        let msg = warnings(&deep, &w, d0);
-        assert!(msg[0].contains("output.gauges[0] (g)"), "{}", msg[0]);
-        assert!(msg[0].contains("0.0500 m inside"), "{}", msg[0]);
-        assert!(msg[0].contains("dry bed"), "{}", msg[0]);
+        assert!(!shallow[0].contains("dry bed"), "{}", shallow[0]);
+        // Deeper than the wall particles' shell (3 layers of 0.02 m): still named.
+        let deep = warnings::<2>(&case_with([0.2, -0.25], "level"));
+        assert!(deep[0].contains("output.gauges[0] (g)"), "{}", deep[0]);
+        assert!(deep[0].contains("0.2500 m inside"), "{}", deep[0]);
+        assert!(deep[0].contains("dry bed"), "{}", deep[0]);
     }
 
     #[test]
-    fn velocity_gauges_in_water_pass_and_in_a_wall_are_named() {
-        let d0 = 0.02;
-        let w = floor(d0);
-        assert!(warnings(&case_with([0.5, 0.026], "velocity"), &w, d0).is_empty());
-        let msg = warnings(&case_with([0.5, -0.03], "velocity"), &w, d0);
+    fn velocity_gauges_in_water_pass_and_in_a_solid_are_named() {
+        assert!(warnings::<2>(&case_with([0.2, 0.026], "velocity")).is_empty());
+        // Just outside the block's face, in the water: no warning.
+        assert!(warnings::<2>(&case_with([0.595, 0.05], "velocity")).is_empty());
+        let msg = warnings::<2>(&case_with([0.62, 0.05], "velocity"));
+        assert!(
+            msg[0].contains("0.0200 m inside walls[1] (block)"),
+            "{}",
+            msg[0]
+        );
         assert!(
             msg[0].contains("move the point into the water"),
             "{}",
             msg[0]
         );
-        assert!(warnings(&case_with([0.5, -0.03], "wall_pressure"), &w, d0).is_empty());
+        assert!(warnings::<2>(&case_with([0.2, -0.03], "wall_pressure")).is_empty());
     }
 }

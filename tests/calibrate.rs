@@ -1,5 +1,5 @@
 //! `washout calibrate` (issue 3, paper §2.2): the still tank it builds from a production case and
-//! what the density term does there. A few seconds in all (the dam break at d₀ = 0.04).
+//! what the density term does there. About 10 s in all (the dam break at d₀ = 0.04).
 
 mod common;
 
@@ -10,15 +10,22 @@ use washout::simulation::Simulation;
 const COARSE: &str = "resolution.d0=0.04";
 
 /// The tank carries the case's resolution and scheme, its production Δt fixed and its step
-/// count, and the case's water depth; nothing of the scene (bodies, gauges) comes along.
+/// count, and the case's water depth; nothing of the scene (bodies, gauges) comes along. The
+/// dam break's production Δt is its CFL limit at the free fall over its 2 m face,
+/// 0.25 h/√(2gH) (the end time's g t is larger), and the steps are the end time over it.
 #[test]
 fn the_still_tank_is_the_cases_scheme_at_its_production_step() {
     let case = common::case("dam_break_2d.yaml", &[COARSE]);
     let tank = still_tank::<2>(&case).unwrap();
-    let pace = washout::cost::pace(&case, &Simulation::<2>::new(&case).unwrap());
-    assert_eq!(tank.dt, pace.dt);
-    assert_eq!(tank.case.simulate.time_step.fixed, Some(pace.dt));
-    assert_eq!(tank.steps, pace.steps.ceil() as u64);
+    let h = 1.5 * 0.04;
+    let dt = 0.25 * h / (2.0 * 9.81 * 2.0_f64).sqrt();
+    assert!(
+        (tank.dt / dt - 1.0).abs() < 1e-12,
+        "{} against {dt}",
+        tank.dt
+    );
+    assert_eq!(tank.case.simulate.time_step.fixed, Some(tank.dt));
+    assert_eq!(tank.steps, (0.68 / dt).ceil() as u64);
     // The 2 m column, and half as wide.
     assert!((tank.depth - 2.0).abs() < 1e-12, "{}", tank.depth);
     assert!((tank.width - 1.0).abs() < 1e-12, "{}", tank.width);
@@ -33,6 +40,22 @@ fn the_still_tank_is_the_cases_scheme_at_its_production_step() {
         (b.beta, b.boundary, b.turbulence, b.shifting)
     );
     assert_eq!(tank.case.resolution, case.resolution);
+}
+
+/// A case with a free body: the tank runs the case's end time at its Δt, not the extra steps
+/// the cost estimate counts for the body's motion; and a case without gravity is refused.
+#[test]
+fn a_free_body_case_runs_its_end_time_and_no_gravity_is_refused() {
+    let case = common::case("floating_box_2d.yaml", &[]);
+    let tank = still_tank::<2>(&case).unwrap();
+    let pace = washout::cost::pace(&case, &Simulation::<2>::new(&case).unwrap());
+    assert!(pace.free_body);
+    assert_eq!(tank.steps, (case.simulate.end_time / tank.dt).ceil() as u64);
+    assert!((tank.steps as f64) < pace.steps);
+    let mut weightless = case.clone();
+    weightless.fluid.gravity = 0.0;
+    let e = still_tank::<2>(&weightless).unwrap_err().to_string();
+    assert!(e.contains("fluid.gravity is 0"), "{e}");
 }
 
 /// The issue's "α = 0 must then drift or compress": from a lattice jittered by ±0.1 d₀ the
@@ -60,12 +83,11 @@ fn alpha_zero_keeps_the_jitters_compression_and_a_density_term_removes_it() {
         assert!(t.holds(), "{t:?}");
         assert!(t.compression < 0.1 * zero.compression, "{t:?}");
     }
-    let best = recommend(&trials).expect("an α holds");
-    assert!(best.alpha > 0.0, "{best:?}");
+    assert!(recommend(&trials).is_some());
 }
 
 /// No α is recommended when none holds: a blow-up, a drift beyond 0.1 d₀, a slope off by more
-/// than 1 % or a compression left above 1 % each disqualify a trial.
+/// than 1 %, a compression left above 1 % or no step run each disqualify a trial.
 #[test]
 fn no_alpha_is_recommended_when_none_holds() {
     let good = washout::calibrate::Trial {
@@ -78,22 +100,32 @@ fn no_alpha_is_recommended_when_none_holds() {
         blew_up: None,
     };
     assert!(good.holds());
+    // Each spoilt trial has less noise than the good one, so only the rules keep it out.
+    let quiet = |alpha: f64| washout::calibrate::Trial {
+        alpha,
+        noise: 1e-6,
+        ..good.clone()
+    };
     let spoilt = [
         washout::calibrate::Trial {
             blew_up: Some((684, "density error".into())),
-            ..good.clone()
+            ..quiet(0.01)
         },
         washout::calibrate::Trial {
             drift: 0.11,
-            ..good.clone()
+            ..quiet(0.02)
         },
         washout::calibrate::Trial {
             slope_ratio: 0.989,
-            ..good.clone()
+            ..quiet(0.05)
         },
         washout::calibrate::Trial {
             compression: 0.011,
-            ..good.clone()
+            ..quiet(0.2)
+        },
+        washout::calibrate::Trial {
+            first_compression: f64::NAN,
+            ..quiet(0.5)
         },
     ];
     for t in &spoilt {

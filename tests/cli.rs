@@ -628,15 +628,22 @@ fn calibrate_the_pipelines_case() {
     assert!(!out.exists(), "calibrate must not write outputs");
 }
 
-/// A gauge under the floor is named, with what it will read; the same gauge on the face is not.
+/// A gauge under the floor is named, with what it will read, also deeper than the floor's
+/// wall particles (0.075 m at the case's d₀); the same gauge on the face is not.
 #[test]
 fn check_names_a_gauge_inside_a_wall() {
     let dir = temp_dir("cli-check-gauge");
     copy_case("hydrostatic_2d.yaml", &dir);
     let run = |z: &str| {
         let gauges = format!("output.gauges=[{{name: level, kind: level, at: [0.25, {z}]}}]");
-        let mut args = vec!["check", "hydrostatic_2d.yaml", "--set", &gauges];
-        args.extend(SHORT);
+        let args = [
+            "check",
+            "hydrostatic_2d.yaml",
+            "--set",
+            &gauges,
+            "--set",
+            "simulate.end_time=0.05",
+        ];
         ok(&washout(&dir, &args))
     };
     let under = run("-0.12");
