@@ -223,18 +223,19 @@ pub fn run<const D: usize>(
     }
     match recommend(&trials) {
         Some(t) => {
-            out.push_str(&format!(
-            "recommended: alpha = {} (simulate.alpha{}), drift {:.3} d0, pressure noise {:.2e} \
-             of rho g H",
-            t.alpha,
-            if t.alpha > 0.0 {
-                format!("; or simulate.alpha_tau = {:.3e} s at this Δt", tank.dt / t.alpha)
+            let tau = if t.alpha > 0.0 {
+                format!(
+                    "; or simulate.alpha_tau = {:.3e} s at this Δt",
+                    tank.dt / t.alpha
+                )
             } else {
                 String::new()
-            },
-            t.drift,
-            t.noise
-        ))
+            };
+            out.push_str(&format!(
+                "recommended: alpha = {} (simulate.alpha{tau}), drift {:.3} d0, pressure noise \
+                 {:.2e} of rho g H",
+                t.alpha, t.drift, t.noise
+            ));
         }
         None => out.push_str(&format!(
             "no α holds the still water: none ran its {steps} steps with the column within \
