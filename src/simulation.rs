@@ -153,7 +153,8 @@ impl<const D: usize> Simulation<D> {
         let s = &self.state;
         let p = self.pressures();
         let moving: Vec<u16> = self.coupling.solids().collect();
-        let vel_visc = crate::boundary::viscous_velocities(&self.par, &nb, &s.walls, &s.fluid.vel);
+        let (vel_visc, shear) =
+            crate::boundary::viscous_velocities(&self.par, &nb, &s.walls, &s.fluid.vel);
         (0..self.centres.len())
             .map(|b| {
                 let body = b as u16;
@@ -177,6 +178,7 @@ impl<const D: usize> Simulation<D> {
                     &s.walls,
                     &vel_visc,
                     &s.nu_t,
+                    shear.as_ref(),
                     body,
                     centre,
                 );

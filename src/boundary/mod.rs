@@ -9,6 +9,7 @@ mod marker;
 pub use marker::{marker_accel, mirror_velocity};
 
 use crate::config::model::BoundaryKind;
+use crate::isph::wall_law::WallShear;
 use crate::isph::{Neighborhood, Params};
 use crate::particles::WallSet;
 use crate::Vector;
@@ -88,7 +89,7 @@ fn set_velocities<const D: usize>(
         .enumerate()
     {
         if viscous {
-            walls.vel_visc[w] = viscous_velocity(par, walls, w, &vv);
+            walls.vel_visc[w] = mirrored(walls, w, &vv, par.beta);
             walls.dry[w] = dry;
         }
         walls.vel_div[w] = vv;
@@ -97,31 +98,41 @@ fn set_velocities<const D: usize>(
 
 /// Wall particle w's velocity in the viscous term from its probe's fluid velocity `vv`: the
 /// β-blend of eq. 12 applied to the velocity relative to the wall.
-fn viscous_velocity<const D: usize>(
-    par: &Params<D>,
-    walls: &WallSet<D>,
-    w: usize,
-    vv: &Vector<D>,
-) -> Vector<D> {
+fn mirrored<const D: usize>(walls: &WallSet<D>, w: usize, vv: &Vector<D>, beta: f64) -> Vector<D> {
     let uw = walls.wall_vel[w];
-    uw + mirror_velocity(&(vv - uw), &walls.normal[w], par.beta)
+    uw + mirror_velocity(&(vv - uw), &walls.normal[w], beta)
+}
+
+/// The walls' slip-mirrored velocities (β = 1) from the probe velocities `update_velocities`
+/// left in `vel_div`: what the SPS strain sees under the wall law (isph::wall_law).
+pub fn slip_velocities<const D: usize>(walls: &WallSet<D>) -> Vec<Vector<D>> {
+    (0..walls.len())
+        .map(|w| mirrored(walls, w, &walls.vel_div[w], 1.0))
+        .collect()
 }
 
 /// The viscous wall velocities that the fluid velocities `fluid_vel` give (eq. 12), without
 /// storing them: the wall forces of a state pair its fluid velocities with these, not with the
 /// ones the last step's viscous term used (mirrored from uⁿ while the fluid now holds uⁿ⁺¹:
 /// a one-step lag that added F Δt-sized shear to a plate under an accelerating channel flow).
+/// With the wall law on, also its shear of those velocities (isph::wall_law).
 pub fn viscous_velocities<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
     walls: &WallSet<D>,
     fluid_vel: &[Vector<D>],
-) -> Vec<Vector<D>> {
-    probe_velocities(par, nb, walls, fluid_vel)
-        .iter()
-        .enumerate()
-        .map(|(w, (vv, _))| viscous_velocity(par, walls, w, vv))
-        .collect()
+) -> (Vec<Vector<D>>, Option<WallShear<D>>) {
+    let probe: Vec<Vector<D>> = probe_velocities(par, nb, walls, fluid_vel)
+        .into_iter()
+        .map(|(vv, _)| vv)
+        .collect();
+    let vel = (0..walls.len())
+        .map(|w| mirrored(walls, w, &probe[w], par.beta))
+        .collect();
+    (
+        vel,
+        par.wall_law.then(|| WallShear::new(par, nb, walls, &probe)),
+    )
 }
 
 /// The fluid velocity at each wall particle's probe (its own velocity without fluid around)

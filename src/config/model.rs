@@ -242,6 +242,16 @@ pub enum Turbulence {
     Sps,
 }
 
+/// What sets the no-slip part of a wall's shear (isph::wall_law).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WallModel {
+    /// The velocity jump of the β-mirrored wall (eq. 12) with the fluid's own viscosity.
+    None,
+    /// The smooth-wall log law (a turbulent wall; needs `turbulence: sps`).
+    LogLaw,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FreeSurfaceRule {
@@ -307,6 +317,7 @@ pub struct Simulate {
     pub density_dead_band: f64,
     pub turbulence: Turbulence,
     pub smagorinsky: f64,
+    pub wall_model: WallModel,
     pub free_surface: FreeSurface,
     pub shifting: Option<Shifting>,
     pub solver: Solver,

@@ -1,7 +1,9 @@
 //! The file schema as serde structs, close to the YAML. Numbers are [`Num`] so that a wrong
 //! type is reported by the validator together with the expected range and unit.
 
-use super::model::{BodyCoupling, BoundaryKind, FreeSurfaceRule, GaugeKind, StageName, Turbulence};
+use super::model::{
+    BodyCoupling, BoundaryKind, FreeSurfaceRule, GaugeKind, StageName, Turbulence, WallModel,
+};
 use crate::kernel::KernelKind;
 use serde::de::{self, Deserializer, Visitor};
 use serde::Deserialize;
@@ -257,6 +259,7 @@ pub struct Simulate {
     pub density_dead_band: Option<Num>,
     pub turbulence: Option<Turbulence>,
     pub smagorinsky: Option<Num>,
+    pub wall_model: Option<WallModel>,
     #[serde(default)]
     pub free_surface: FreeSurface,
     pub shifting: Option<Shifting>,

@@ -26,6 +26,21 @@ pub fn simulate(raw: &raw::Simulate, path: &YamlPath, dim: usize) -> Checked<mod
         }
         (None, None) => model::Relaxation::Alpha(0.1),
     };
+    let turbulence = raw.turbulence.unwrap_or(model::Turbulence::None);
+    let wall_model = raw.wall_model.unwrap_or(model::WallModel::None);
+    if wall_model == model::WallModel::LogLaw && turbulence != model::Turbulence::Sps {
+        return Err(Issue::new(
+            &at("wall_model"),
+            "log_law is the wall of a turbulent flow: it needs turbulence: sps",
+        ));
+    }
+    let boundary = raw.boundary.unwrap_or(model::BoundaryKind::VirtualMarker);
+    if wall_model == model::WallModel::LogLaw && boundary != model::BoundaryKind::VirtualMarker {
+        return Err(Issue::new(
+            &at("wall_model"),
+            "log_law reads the flow at the virtual markers: it needs boundary: virtual_marker",
+        ));
+    }
     Ok(model::Simulate {
         end_time: real(
             &raw.end_time,
@@ -33,7 +48,7 @@ pub fn simulate(raw: &raw::Simulate, path: &YamlPath, dim: usize) -> Checked<mod
             Range::POSITIVE,
             Unit::Second,
         )?,
-        boundary: raw.boundary.unwrap_or(model::BoundaryKind::VirtualMarker),
+        boundary,
         beta: plain(raw.beta.as_ref(), 0.8, "beta", Range::UNIT)?,
         relaxation,
         position_theta: plain(
@@ -48,13 +63,14 @@ pub fn simulate(raw: &raw::Simulate, path: &YamlPath, dim: usize) -> Checked<mod
             "density_dead_band",
             Range::closed(0.0, 0.1),
         )?,
-        turbulence: raw.turbulence.unwrap_or(model::Turbulence::None),
+        turbulence,
         smagorinsky: plain(
             raw.smagorinsky.as_ref(),
             0.12,
             "smagorinsky",
             Range::open(0.0, 1.0),
         )?,
+        wall_model,
         free_surface: free_surface(&raw.free_surface, &at("free_surface"), dim)?,
         shifting: raw
             .shifting

@@ -82,7 +82,7 @@ pub struct PressurePairs<const D: usize> {
 /// Forces on the wall particles of solid `body`, moments about `centre`, and the pressure
 /// pairs' part of them (a moving body replaces the wet part by the surface integral at its
 /// face, coupling::face); `p` holds fluid then wall pressures, `vel_visc` the walls' viscous
-/// velocities to pair with the fluid's `vel`.
+/// velocities to pair with the fluid's `vel`, `shear` the wall law's (wall_law).
 #[allow(clippy::too_many_arguments)]
 pub fn wall_forces<const D: usize>(
     par: &Params<D>,
@@ -92,6 +92,7 @@ pub fn wall_forces<const D: usize>(
     walls: &WallSet<D>,
     vel_visc: &[Vector<D>],
     nu_t: &[f64],
+    shear: Option<&super::wall_law::WallShear<D>>,
     body: u16,
     centre: &Vector<D>,
 ) -> (WallForce<D>, PressurePairs<D>) {
@@ -126,9 +127,12 @@ pub fn wall_forces<const D: usize>(
                     par.kernel.grad(&rij, r) * (par.mass * par.volume * (p[i] + p[j]) / par.rho0);
                 add(usize::from(walls.dry[j - nf]), j, &pair);
             }
-            let nu = par.nu + nu_t[i];
+            let w = j - nf;
+            let du = vel[i] - vel_visc[w];
             let lap = par.kernel.laplacian_weight(r);
-            let pair = -(vel[i] - vel_visc[j - nf]) * (par.mass * par.volume * 2.0 * nu * lap);
+            let law = shear.map(|s| (s, w));
+            let weight = |nu: f64| par.mass * par.volume * 2.0 * nu * lap;
+            let pair = -super::wall_law::wall_pair(&du, par.nu + nu_t[i], law, weight);
             add(2, j, &pair);
         }
         for part in 0..3 {

@@ -17,6 +17,7 @@ mod sps;
 mod state;
 mod step;
 mod timestep;
+pub mod wall_law;
 
 pub use coupler::Coupler;
 pub use density::density_and_surface;

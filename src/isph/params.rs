@@ -46,6 +46,8 @@ pub struct Params<const D: usize> {
     pub density_dead_band: f64,
     pub turbulence: Turbulence,
     pub smagorinsky: f64,
+    /// Whether the no-slip part of the walls' shear follows the log law (isph::wall_law).
+    pub wall_law: bool,
     pub free_surface: FreeSurface,
     pub shifting: Option<Shifting>,
     pub solver: Solver,
@@ -131,6 +133,7 @@ impl<const D: usize> Params<D> {
             density_dead_band: s.density_dead_band,
             turbulence: s.turbulence,
             smagorinsky: s.smagorinsky,
+            wall_law: s.wall_model == crate::config::model::WallModel::LogLaw,
             free_surface: s.free_surface,
             shifting: s.shifting,
             solver: s.solver,

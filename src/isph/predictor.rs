@@ -1,7 +1,9 @@
 //! Step 1 (DESIGN §2, paper eq. 14): u* = uⁿ + Δt (ν∇²uⁿ + g), the Laplacian in the Morris
 //! (1997) form Σ_j V (ν_i + ν_j)(u_i − u_j) F_ij with F_ij = r_ij·∇W_ij/(r² + 0.01h²); wall
-//! neighbours carry their β-mirrored velocity (eq. 12).
+//! neighbours carry their β-mirrored velocity (eq. 12), and with the wall law its tangential
+//! part the log law's viscosity (isph::wall_law).
 
+use super::wall_law::{wall_pair, WallShear};
 use super::{Neighborhood, Params};
 use crate::particles::WallSet;
 use crate::Vector;
@@ -14,6 +16,7 @@ pub fn predict<const D: usize>(
     vel: &[Vector<D>],
     walls: &WallSet<D>,
     nu_t: &[f64],
+    shear: Option<&WallShear<D>>,
     dt: f64,
 ) -> (Vec<Vector<D>>, f64) {
     let nf = nb.n_fluid;
@@ -30,13 +33,15 @@ pub fn predict<const D: usize>(
                         continue;
                     }
                     let rij = par.periodic.displacement(&xi, &nb.all_pos[j]);
-                    let (uj, nu_j) = if nb.is_wall(j) {
-                        (walls.vel_visc[j - nf], nu_i)
-                    } else {
-                        (vel[j], par.nu + nu_t[j])
-                    };
                     let f = par.kernel.laplacian_weight(rij.norm());
-                    lap += (vel[i] - uj) * (par.volume * (nu_i + nu_j) * f);
+                    lap += if nb.is_wall(j) {
+                        let w = j - nf;
+                        let du = vel[i] - walls.vel_visc[w];
+                        let weight = |nu: f64| par.volume * (nu + nu) * f;
+                        wall_pair(&du, nu_i, shear.map(|s| (s, w)), weight)
+                    } else {
+                        (vel[i] - vel[j]) * (par.volume * (nu_i + (par.nu + nu_t[j])) * f)
+                    };
                 }
             }
             lap + par.accel

@@ -14,7 +14,6 @@ use super::{
     Neighborhood, Params, State, WallForce,
 };
 use crate::boundary;
-use crate::config::model::Turbulence;
 use crate::linalg::{bicgstab_reusing, CsrMatrix, Preconditioners, SolveOptions};
 use crate::Vector;
 use rayon::prelude::*;
@@ -87,11 +86,17 @@ pub fn step<const D: usize>(
     let nb = Neighborhood::for_fluid(par, &st.fluid, &st.walls);
     times.neighbors += elapsed(&mut clock);
     boundary::update_velocities(par, &nb, &mut st.walls, &st.fluid.vel);
-    st.nu_t = match par.turbulence {
-        Turbulence::Sps => sps::eddy_viscosity(par, &nb, &st.fluid.vel, &st.walls),
-        Turbulence::None => vec![0.0; nf],
-    };
-    let (mut u_star, f_max) = predictor::predict(par, &nb, &st.fluid.vel, &st.walls, &st.nu_t, dt);
+    let (nu_t, shear) = sps::viscosities(par, &nb, &st.fluid.vel, &st.walls);
+    st.nu_t = nu_t;
+    let (mut u_star, f_max) = predictor::predict(
+        par,
+        &nb,
+        &st.fluid.vel,
+        &st.walls,
+        &st.nu_t,
+        shear.as_ref(),
+        dt,
+    );
     if let Some(buffer) = &par.inflow {
         buffer.impose(&st.fluid.pos, &par.accel, dt, &mut u_star);
     }
@@ -159,6 +164,7 @@ pub fn step<const D: usize>(
                         &st.walls,
                         &st.walls.vel_visc,
                         &st.nu_t,
+                        shear.as_ref(),
                         *solid,
                         centre,
                     );
@@ -253,6 +259,7 @@ pub fn step<const D: usize>(
 
     let u_max = crate::reduce::max(nf, |i| st.fluid.vel[i].norm());
     let nu_max = par.nu + crate::reduce::max(nf, |i| st.nu_t[i]);
+    let nu_max = shear.map_or(nu_max, |s| nu_max.max(s.max_nu()));
     let dt_limit = timestep::limit(par, u_max, nu_max, f_max);
     st.dt = par.time_step.fixed.unwrap_or(dt_limit);
     times.rest += elapsed(&mut clock);
