@@ -103,11 +103,11 @@ fn mirrored<const D: usize>(walls: &WallSet<D>, w: usize, vv: &Vector<D>, beta: 
     uw + mirror_velocity(&(vv - uw), &walls.normal[w], beta)
 }
 
-/// The walls' slip-mirrored velocities (β = 1) from the probe velocities `update_velocities`
-/// left in `vel_div`: what the SPS strain sees under the wall law (isph::wall_law).
-pub fn slip_velocities<const D: usize>(walls: &WallSet<D>) -> Vec<Vector<D>> {
+/// The walls' slip-mirrored velocities (β = 1) from the fluid velocities at their probes:
+/// what the SPS strain sees under the wall law (isph::wall_law).
+pub fn slip_velocities<const D: usize>(walls: &WallSet<D>, probe: &[Vector<D>]) -> Vec<Vector<D>> {
     (0..walls.len())
-        .map(|w| mirrored(walls, w, &walls.vel_div[w], 1.0))
+        .map(|w| mirrored(walls, w, &probe[w], 1.0))
         .collect()
 }
 
@@ -129,10 +129,8 @@ pub fn viscous_velocities<const D: usize>(
     let vel = (0..walls.len())
         .map(|w| mirrored(walls, w, &probe[w], par.beta))
         .collect();
-    (
-        vel,
-        par.wall_law.then(|| WallShear::new(par, nb, walls, &probe)),
-    )
+    let shear = crate::isph::wall_law::for_state(par, nb, walls, &probe, fluid_vel);
+    (vel, shear)
 }
 
 /// The fluid velocity at each wall particle's probe (its own velocity without fluid around)

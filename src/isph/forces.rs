@@ -130,9 +130,10 @@ pub fn wall_forces<const D: usize>(
             let w = j - nf;
             let du = vel[i] - vel_visc[w];
             let lap = par.kernel.laplacian_weight(r);
-            let law = shear.map(|s| (s, w));
+            let law = shear.map(|s| (s, i, w));
             let weight = |nu: f64| par.mass * par.volume * 2.0 * nu * lap;
-            let pair = -super::wall_law::wall_pair(&du, par.nu + nu_t[i], law, weight);
+            let pair =
+                -super::wall_law::wall_pair(&du, &walls.normal[w], par.nu + nu_t[i], law, weight);
             add(2, j, &pair);
         }
         for part in 0..3 {

@@ -1,7 +1,7 @@
 //! Step 1 (DESIGN §2, paper eq. 14): u* = uⁿ + Δt (ν∇²uⁿ + g), the Laplacian in the Morris
 //! (1997) form Σ_j V (ν_i + ν_j)(u_i − u_j) F_ij with F_ij = r_ij·∇W_ij/(r² + 0.01h²); wall
-//! neighbours carry their β-mirrored velocity (eq. 12), and with the wall law its tangential
-//! part the log law's viscosity (isph::wall_law).
+//! neighbours carry their β-mirrored velocity (eq. 12); with the wall law the no-slip jump takes
+//! the log law's viscosity, the rest of the difference the slip wall's (isph::wall_law).
 
 use super::wall_law::{wall_pair, WallShear};
 use super::{Neighborhood, Params};
@@ -38,7 +38,8 @@ pub fn predict<const D: usize>(
                         let w = j - nf;
                         let du = vel[i] - walls.vel_visc[w];
                         let weight = |nu: f64| par.volume * (nu + nu) * f;
-                        wall_pair(&du, nu_i, shear.map(|s| (s, w)), weight)
+                        let n = &walls.normal[w];
+                        wall_pair(&du, n, nu_i, shear.map(|s| (s, i, w)), weight)
                     } else {
                         (vel[i] - vel[j]) * (par.volume * (nu_i + (par.nu + nu_t[j])) * f)
                     };

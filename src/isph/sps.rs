@@ -4,7 +4,7 @@
 //! ∇u_i = Σ_j V (u_j − u_i) ⊗ ∇W_ij, wall neighbours carrying `wall_vel` (their viscous
 //! velocity, or with the wall law their slip-mirrored one: isph::wall_law).
 
-use super::wall_law::WallShear;
+use super::wall_law::{self, WallShear};
 use super::{Neighborhood, Params};
 use crate::config::model::Turbulence;
 use crate::particles::WallSet;
@@ -26,14 +26,14 @@ pub fn viscosities<const D: usize>(
     if !par.wall_law {
         return (eddy_viscosity(par, nb, vel, &walls.vel_visc), None);
     }
-    let slip = crate::boundary::slip_velocities(walls);
-    let mut nu_t = eddy_viscosity(par, nb, vel, &slip);
-    let shear = WallShear::new(par, nb, walls, &walls.vel_div);
+    let shear =
+        wall_law::for_state(par, nb, walls, &walls.vel_div, vel).expect("the wall law is on");
+    let mut nu_t = shear.nu_sps.clone();
     shear.log_layer(par, nb, walls, &mut nu_t);
     (nu_t, Some(shear))
 }
 
-fn eddy_viscosity<const D: usize>(
+pub(super) fn eddy_viscosity<const D: usize>(
     par: &Params<D>,
     nb: &Neighborhood<D>,
     vel: &[Vector<D>],

@@ -11,20 +11,31 @@
 //!   two meet; and ν_w = u_τ² d/u_t, d the marker's distance to the wall, is the viscosity
 //!   that carries that shear over d (OpenFOAM's `nutUWallFunction` does the same for a cell).
 //! - The wall's viscous velocity of eq. 12 differs from the slip (mirrored) one by the
-//!   no-slip jump J = −2(1 − β) u_t t̂; a pair of fluid i with wall w takes
-//!   2ν_i (Δu + J) + 2ν_w (−J) in place of 2ν_i Δu: the slip part and the normal part keep
-//!   the fluid's viscosity, the jump takes the wall's. On a lattice the jump term of the pair
-//!   of a fluid row at y = a and a wall layer whose marker is at y = b is then
-//!   2ν_w · 2(1 − β)u_t = 4(1 − β) u_τ² b whatever the velocities; the reflection symmetry of
+//!   no-slip jump J = −2(1 − β) u_t t̂. A pair of fluid i with wall w splits its velocity
+//!   difference Δu into the jump and S = Δu + J, the difference to the slip wall: the jump
+//!   takes ν_w, S's normal part the fluid's ν + ν_t, and S's tangential part ν plus the SPS
+//!   viscosity without the log layer's floor (below), so that at β = 1 the law is the paper's
+//!   slip wall. On a lattice the jump term of the pair of a fluid row at y = a and a wall
+//!   layer whose marker is at y = b is then 2ν_w · 2(1 − β)u_t = 4(1 − β) u_τ² b whatever
+//!   the velocities; the reflection symmetry of
 //!   the two lattices pairs it with the row at b and the layer at a, and Σ_pairs 2(a + b) S_ab
 //!   (S_ab the pair weights) is the unit shear of a linear profile: a log-law profile, on which
 //!   every marker reads the same u_τ, loads the wall with ρ (1 − β) u_τ² per unit area
 //!   (tests/wall_law.rs).
-//! - A fluid particle beside a wall has at least the log layer's eddy viscosity
-//!   κ √(1−β) u_τ y at its own wall distance y, u_τ of its nearest wall particle (Prandtl's
-//!   mixing length κ y, which with ∂u/∂y = u_τ/(κ y) carries the same shear), and its SPS
-//!   strain is taken with the walls' slip-mirrored velocity, without the no-slip jump that the
-//!   wall law replaces.
+//!   The slip part's tangential terms of mirrored pairs cancel only where both particles of a
+//!   pair have the same viscosity and the marker reads the velocity at its own point. With the
+//!   log layer's ν_t, growing with y, and the marker's Shepard velocity biased outwards by the
+//!   wall-cut support, they loaded a plate under a log-law profile 10.6 % under the law's
+//!   shear; with the SPS viscosity 0.6 % of ρu_τ² (tests/wall_law.rs). With the molecular ν
+//!   alone that part vanishes, but the bore at d₀ = 0.02 then stops on compression at the
+//!   girder (0.48 s): the slip part's SPS damping of the particles beside the wall is kept.
+//! - β scales the wall's stress to (1 − β)u_τ², the stress of a friction velocity
+//!   √(1−β) u_τ; a fluid particle beside a wall has at least the eddy viscosity of a log layer
+//!   of that friction velocity, κ √(1−β) u_τ y at its own wall distance y (Prandtl's mixing
+//!   length κ y), u_τ of its nearest wall particle. (At 0 < β < 1 the marker's reading of the
+//!   law assumes the full u_τ's profile: β is a blend, not a wall of its own.) Its SPS strain
+//!   is taken with the walls' slip-mirrored velocity, without the no-slip jump that the wall
+//!   law replaces.
 
 use super::{Neighborhood, Params};
 use crate::particles::WallSet;
@@ -79,6 +90,27 @@ pub struct WallShear<const D: usize> {
     pub nu: Vec<f64>,
     /// u_τ at the marker.
     pub u_tau: Vec<f64>,
+    /// The fluid's molecular ν.
+    pub nu_fluid: f64,
+    /// Each fluid particle's SPS eddy viscosity of the slip-mirrored walls, before the log
+    /// layer's floor: with ν it carries the tangential slip part of the wall pairs.
+    pub nu_sps: Vec<f64>,
+}
+
+/// The wall law's shear of the fluid velocities `vel` (None without the law), `probe` the
+/// fluid velocity at each wall particle's marker (boundary::probe_velocities).
+pub fn for_state<const D: usize>(
+    par: &Params<D>,
+    nb: &Neighborhood<D>,
+    walls: &WallSet<D>,
+    probe: &[Vector<D>],
+    vel: &[Vector<D>],
+) -> Option<WallShear<D>> {
+    par.wall_law.then(|| {
+        let slip = crate::boundary::slip_velocities(walls, probe);
+        let nu_sps = super::sps::eddy_viscosity(par, nb, vel, &slip);
+        WallShear::new(par, nb, walls, probe, nu_sps)
+    })
 }
 
 impl<const D: usize> WallShear<D> {
@@ -89,6 +121,7 @@ impl<const D: usize> WallShear<D> {
         nb: &Neighborhood<D>,
         walls: &WallSet<D>,
         probe: &[Vector<D>],
+        nu_sps: Vec<f64>,
     ) -> Self {
         let per_wall: Vec<(Vector<D>, f64, f64)> = (0..walls.len())
             .into_par_iter()
@@ -110,6 +143,8 @@ impl<const D: usize> WallShear<D> {
             jump: per_wall.iter().map(|p| p.0).collect(),
             nu: per_wall.iter().map(|p| p.1).collect(),
             u_tau: per_wall.iter().map(|p| p.2).collect(),
+            nu_fluid: par.nu,
+            nu_sps,
         }
     }
 
@@ -187,19 +222,25 @@ fn sampled_distance<const D: usize>(
 
 /// The viscous pair of fluid particle i (viscosity ν_i) and wall particle w, Δu = u_i − u_w,
 /// where `weight(ν)` is the pair's factor on a velocity difference at viscosity ν (2ν and the
-/// kernel's): Δu weight(ν_i) (Morris 1997 with ν_w = ν_i across a wall), or with the wall law
-/// (Δu + J) weight(ν_i) − J weight(ν_w) (module documentation).
+/// kernel's): Δu weight(ν_i) (Morris 1997 with ν_w = ν_i across a wall), or with the wall law,
+/// S = Δu + J the difference to the slip wall and S_n = (S·n̂)n̂ its normal part,
+/// S_n weight(ν_i) + (S − S_n) weight(ν + ν_sps,i) − J weight(ν_w) (module documentation);
+/// `law` names the shear, i and w, `n` is w's normal.
 pub fn wall_pair<const D: usize>(
     du: &Vector<D>,
+    n: &Vector<D>,
     nu_i: f64,
-    law: Option<(&WallShear<D>, usize)>,
+    law: Option<(&WallShear<D>, usize, usize)>,
     weight: impl Fn(f64) -> f64,
 ) -> Vector<D> {
     match law {
         None => du * weight(nu_i),
-        Some((shear, w)) => {
+        Some((shear, i, w)) => {
             let jump = shear.jump[w];
-            (du + jump) * weight(nu_i) - jump * weight(shear.nu[w])
+            let slip = du + jump;
+            let normal = n * slip.dot(n);
+            normal * weight(nu_i) + (slip - normal) * weight(shear.nu_fluid + shear.nu_sps[i])
+                - jump * weight(shear.nu[w])
         }
     }
 }
@@ -239,19 +280,22 @@ mod tests {
     }
 
     #[test]
-    fn pair_without_the_law_is_morris_and_with_it_moves_the_jump_to_the_wall_viscosity() {
+    fn pair_without_the_law_is_morris_and_with_it_splits_slip_normal_and_jump() {
         let du = Vector::<2>::new(3.0, -1.0);
         let weight = |nu: f64| 2.0 * nu;
-        assert_eq!(wall_pair(&du, 0.5, None, weight), du);
+        let n = Vector::<2>::new(0.0, 1.0);
+        assert_eq!(wall_pair(&du, &n, 0.5, None, weight), du);
         let shear = WallShear {
             jump: vec![Vector::<2>::new(-2.0, 0.0)],
             nu: vec![4.0],
             u_tau: vec![0.0],
+            nu_fluid: 0.125,
+            nu_sps: vec![0.125],
         };
-        // 2·0.5·(1, −1) − 2·4·(−2, 0) = (1, −1) + (16, 0).
+        // S = (1, −1): normal (0, −1)·2·0.5, tangential (1, 0)·2·0.25, jump −(−2, 0)·2·4.
         assert_eq!(
-            wall_pair(&du, 0.5, Some((&shear, 0)), weight),
-            Vector::<2>::new(17.0, -1.0)
+            wall_pair(&du, &n, 0.5, Some((&shear, 0, 0)), weight),
+            Vector::<2>::new(16.5, -1.0)
         );
     }
 }
