@@ -23,14 +23,14 @@ pub fn viscosities<const D: usize>(
     if par.turbulence == Turbulence::None {
         return (vec![0.0; nb.n_fluid], None);
     }
-    if !par.wall_law {
-        return (eddy_viscosity(par, nb, vel, &walls.vel_visc), None);
+    match wall_law::for_state(par, nb, walls, &walls.vel_div, vel) {
+        None => (eddy_viscosity(par, nb, vel, &walls.vel_visc), None),
+        Some(shear) => {
+            let mut nu_t = shear.nu_sps.clone();
+            shear.log_layer(par, nb, walls, &mut nu_t);
+            (nu_t, Some(shear))
+        }
     }
-    let shear =
-        wall_law::for_state(par, nb, walls, &walls.vel_div, vel).expect("the wall law is on");
-    let mut nu_t = shear.nu_sps.clone();
-    shear.log_layer(par, nb, walls, &mut nu_t);
-    (nu_t, Some(shear))
 }
 
 pub(super) fn eddy_viscosity<const D: usize>(
